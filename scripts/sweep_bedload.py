@@ -5,13 +5,18 @@ Each point runs a copy of cases/bedload with its Allrun (-theta, -model, -bed, -
 reads the transport analysis it writes (transport.json); the row goes to data/bedload_sweep.csv
 as soon as the point is done, so an interrupted sweep resumes where it stopped (points already in
 the file are not run again). Columns: model, bottom, flow, Theta (force balance), Phi, q_nu, Ga,
-Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd, q (m^2/s).
+Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd, q (m^2/s),
+end_s (simulated time), steady (1: the record passed the steady-state and block-averaging tests
+of `nearbed transport`; 0: it did not, q is then the mean after steady_from_s without an error
+bar), h_mobile_D (mobile-layer thickness in diameters).
 
     /usr/bin/python3 scripts/sweep_bedload.py                  # the sweep of docs/validation.md
+    /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2  # two points at a time, one rank each
     /usr/bin/python3 scripts/sweep_bedload.py --models A2 --thetas 0.05 0.3 --end 3   # a part
     /usr/bin/python3 scripts/sweep_bedload.py --report    # table and data/bedload_sweep.png
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import math
@@ -26,7 +31,9 @@ from nearbedlib import environment
 
 CASE = environment.CASES / "bedload"
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
-           "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q"]
+           "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
+           "end_s", "steady", "h_mobile_D"]
+TEXT_COLUMNS = ("model", "bottom", "flow")
 BEDS = {"rough": "bed/small", "smooth": "bed/smooth"}
 FLOWS = {"open": "0", "duct": "1"}
 
@@ -86,12 +93,28 @@ def pick(summary, *names, default=math.nan):
     return default
 
 
+def summary_row(summary, model, bottom, flow, theta, end, wall):
+    """The CSV row of one point from its transport summary (transport.json)."""
+    s = summary
+    return dict(model=model, bottom=bottom, flow=flow, Theta_target=theta,
+                Theta=pick(s, "Theta", "shields.force_balance"),
+                Theta_cfd=pick(s, "Theta_cfd", "shields.cfd"),
+                q=pick(s, "q", "transport.q"), Phi=pick(s, "Phi"), q_nu=pick(s, "q_nu"),
+                Ga=pick(s, "Ga"), Re_p=pick(s, "Re_p"), Re_bulk=pick(s, "Re_bulk", "Re_b"),
+                steady_from_s=pick(s, "steady_from", "steady_from_s"),
+                q_uncertainty=pick(s, "q_error", "q_uncertainty"), wall_s=round(wall, 1),
+                end_s=end, steady=int(bool(s.get("steady", False))),
+                h_mobile_D=pick(s, "h_mobile_D"))
+
+
 def read_rows(path):
     with open(path) as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     for r in rows:
-        for k in COLUMNS[3:]:
-            r[k] = float(r[k]) if r[k] not in ("", "nan") else math.nan
+        for k in COLUMNS:
+            if k not in TEXT_COLUMNS:
+                v = r.get(k)
+                r[k] = float(v) if v not in (None, "", "nan") else math.nan
     return rows
 
 
@@ -100,16 +123,27 @@ def report(path, plot):
     force-balance Shields number, one series per model and bottom, the laws at the case's Ga."""
     from nearbedlib import bedload_laws
     rows = read_rows(path)
-    print("| model | bottom | flow | Theta | Theta_cfd | Phi | q_nu | q_nu / cubic | steady from [s] "
-          "| wall [s] |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| model | bottom | flow | Theta | Theta_cfd | Phi | q_nu | q_nu / cubic | "
+          "q_nu / Ouriemi | mobile layer [D] | steady from [s] | end [s] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        cubic = float(bedload_laws.cubic2014(r["Theta"]))
-        ratio = f"{r['q_nu'] / cubic:.2f}" if cubic > 0 else "-"
+        def ratio(law):
+            v = float(law(r["Theta"]))
+            return f"{r['q_nu'] / v:.2f}" if v > 0 else "-"
+        rel = r["q_uncertainty"] / abs(r["q"]) if r["q"] else math.nan
+        if r["Phi"] < 1e-9:
+            phi = f"{r['Phi']:.1e} (at rest)"
+        elif r.get("steady") == 0 or math.isnan(rel):
+            phi = f"{r['Phi']:.3g} (not steady)"
+        else:
+            phi = f"{r['Phi']:.3g} +- {100 * rel:.0f} %"
         steady = "-" if math.isnan(r["steady_from_s"]) else f"{r['steady_from_s']:.1f}"
+        mobile = "-" if math.isnan(r["h_mobile_D"]) else f"{r['h_mobile_D']:.2f}"
+        end = "-" if math.isnan(r["end_s"]) else f"{r['end_s']:g}"
         print(f"| {r['model']} | {r['bottom']} | {r['flow']} | {r['Theta']:.3f} | "
-              f"{r['Theta_cfd']:.3f} | {r['Phi']:.3g} | {r['q_nu']:.3g} | {ratio} | {steady} | "
-              f"{r['wall_s']:.0f} |")
+              f"{r['Theta_cfd']:.3f} | {phi} | {r['q_nu']:.3g} | "
+              f"{ratio(bedload_laws.cubic2014)} | {ratio(bedload_laws.ouriemi2009)} | {mobile} | "
+              f"{steady} | {end} |")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -152,6 +186,8 @@ def main():
     ap.add_argument("--end", type=float, default=12.0,
                     help="simulated time per point [s] (12: the steady state starts after 2 to 4 s)")
     ap.add_argument("--np", type=int, default=2, dest="nprocs", help="ranks per point (2)")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="points run at the same time (1); --np 1 --jobs 2 uses two cores best")
     ap.add_argument("--out", default=str(environment.DATA / "bedload_sweep.csv"),
                     help="the CSV (default data/bedload_sweep.csv); rows already in it are kept")
     ap.add_argument("--keep", help="run the cases here instead of a temporary directory")
@@ -181,24 +217,23 @@ def main():
         w = csv.DictWriter(f, fieldnames=COLUMNS)
         if new_file:
             w.writeheader()
-        for model, bottom, flow, theta in points:
-            if (model, bottom, flow, theta) in have:
-                continue
-            s, wall = run_point(root, model, bottom, flow, theta, args.end, args.nprocs)
-            row = dict(model=model, bottom=bottom, flow=flow, Theta_target=theta,
-                       Theta=pick(s, "Theta", "shields.force_balance"),
-                       Theta_cfd=pick(s, "Theta_cfd", "shields.cfd"),
-                       q=pick(s, "q", "transport.q"), Phi=pick(s, "Phi"), q_nu=pick(s, "q_nu"),
-                       Ga=pick(s, "Ga"), Re_p=pick(s, "Re_p"), Re_bulk=pick(s, "Re_bulk", "Re_b"),
-                       steady_from_s=pick(s, "steady_from", "steady_from_s"),
-                       q_uncertainty=pick(s, "q_error", "q_uncertainty"), wall_s=round(wall, 1))
-            w.writerow(row)
-            f.flush()
-            print(f"{model:8s} {bottom:6s} {flow:4s} Theta {theta:5g}: Phi {row['Phi']:.4g}, "
-                  f"q_nu {row['q_nu']:.4g} (+- {row['q_uncertainty']:.2g} m^2/s in q), "
-                  f"Theta {row['Theta']:.3f} / {row['Theta_cfd']:.3f} (cfd), {wall:.0f} s",
-                  flush=True)
+        todo = [p for p in points if p not in have]
 
+        def run(point):
+            model, bottom, flow, theta = point
+            s, wall = run_point(root, model, bottom, flow, theta, args.end, args.nprocs)
+            return summary_row(s, model, bottom, flow, theta, args.end, wall)
+
+        # the points are independent cases: each row is written as soon as its point is done
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            for future in concurrent.futures.as_completed([pool.submit(run, p) for p in todo]):
+                row = future.result()
+                w.writerow(row)
+                f.flush()
+                print(f"{row['model']:8s} {row['bottom']:6s} {row['flow']:4s} Theta "
+                      f"{row['Theta_target']:5g}: Phi {row['Phi']:.4g}, q_nu {row['q_nu']:.4g} "
+                      f"(+- {row['q_uncertainty']:.2g} m^2/s in q), Theta {row['Theta']:.3f} / "
+                      f"{row['Theta_cfd']:.3f} (cfd), {row['wall_s']:.0f} s", flush=True)
 
 if __name__ == "__main__":
     main()

@@ -1,0 +1,68 @@
+"""The Shields sweep's rows and report (scripts/sweep_bedload.py), on hand-made summaries: a bed
+at rest, a record that is not steady, a steady one with its error bar, and a CSV written before
+the columns end_s, steady and h_mobile_D existed."""
+import csv
+import math
+
+import pytest
+
+import sweep_bedload as sweep
+from nearbedlib import bedload_laws
+
+
+def summary(theta, q, q_uncertainty, steady, phi_over_q=8.2e3):
+    """A transport.json of `nearbed transport` with the entries the sweep reads."""
+    return {"Theta": theta, "Theta_cfd": 0.67 * theta, "q": q, "Phi": q * phi_over_q,
+            "q_nu": q * phi_over_q / 1.213, "Ga": 1.213, "Re_p": 0.3, "Re_bulk": 12.0,
+            "steady_from_s": 2.7, "q_uncertainty": q_uncertainty, "steady": steady,
+            "h_mobile_D": 0.76}
+
+
+def write(path, rows, columns=sweep.COLUMNS):
+    with open(path, "w", newline="") as f:
+        f.write("# a comment line\n")
+        w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+
+
+def test_summary_row_takes_the_summary_and_marks_a_missing_error_bar():
+    row = sweep.summary_row(summary(0.2, 5.25e-7, None, False), "standard", "rough", "open",
+                            0.2, 10.0, 123.4)
+    assert row["Theta"] == 0.2 and row["Theta_cfd"] == pytest.approx(0.134)
+    assert row["q"] == 5.25e-7 and row["Phi"] == pytest.approx(5.25e-7 * 8.2e3)
+    assert math.isnan(row["q_uncertainty"])          # null in the summary: no error estimate
+    assert row["steady"] == 0 and row["end_s"] == 10.0 and row["h_mobile_D"] == 0.76
+    assert set(row) == set(sweep.COLUMNS)
+
+
+def test_report_table_and_plot(tmp_path, capsys):
+    rows = [sweep.summary_row(summary(0.1, 1e-17, None, False), "A2", "rough", "open", 0.1, 10, 1),
+            sweep.summary_row(summary(0.2, 5.25e-7, None, False), "A2", "rough", "open", 0.2, 10, 1),
+            sweep.summary_row(summary(0.3, 6.0e-6, 1.2e-7, True), "A2", "rough", "open", 0.3, 10, 1)]
+    path = tmp_path / "sweep.csv"
+    write(path, rows)
+    plot = tmp_path / "sweep.png"
+    sweep.report(str(path), str(plot))
+    lines = [l for l in capsys.readouterr().out.splitlines() if l.startswith("| A2")]
+    assert len(lines) == 3
+    assert "(at rest)" in lines[0]
+    assert "(not steady)" in lines[1]
+    assert "+- 2 %" in lines[2]                       # 1.2e-7 / 6.0e-6
+    # the ratio to the cubic law at the measured Theta, by hand
+    q_nu = 6.0e-6 * 8.2e3 / 1.213
+    assert f"{q_nu / bedload_laws.cubic2014(0.3):.2f}" in lines[2]
+    assert plot.stat().st_size > 10_000
+
+
+def test_a_csv_without_the_later_columns_is_read(tmp_path, capsys):
+    old = [c for c in sweep.COLUMNS if c not in ("end_s", "steady", "h_mobile_D")]
+    row = sweep.summary_row(summary(0.3, 6.0e-6, 1.2e-7, True), "standard", "rough", "open",
+                            0.3, 12, 1)
+    path = tmp_path / "old.csv"
+    write(path, [row], columns=old)
+    r, = sweep.read_rows(str(path))
+    assert r["Theta"] == 0.3 and math.isnan(r["end_s"]) and math.isnan(r["steady"])
+    sweep.report(str(path), str(tmp_path / "old.png"))
+    assert "+- 2 %" in capsys.readouterr().out
