@@ -8,7 +8,8 @@ the file are not run again). Columns: model, bottom, flow, Theta (force balance)
 Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd, q (m^2/s),
 end_s (simulated time), steady (1: the record passed the steady-state and block-averaging tests
 of `nearbed transport`; 0: it did not, q is then the mean after steady_from_s without an error
-bar), h_mobile_D (mobile-layer thickness in diameters).
+bar), h_mobile_D (mobile-layer thickness in diameters), q_uncertainty_min (where the blocking
+found no plateau: the largest blocked error with 8 blocks, a lower bound of the error of q).
 
     /usr/bin/python3 scripts/sweep_bedload.py                  # the sweep of docs/validation.md
     /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2  # two points at a time, one rank each
@@ -32,7 +33,7 @@ from nearbedlib import environment
 CASE = environment.CASES / "bedload"
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
-           "end_s", "steady", "h_mobile_D"]
+           "end_s", "steady", "h_mobile_D", "q_uncertainty_min"]
 TEXT_COLUMNS = ("model", "bottom", "flow")
 BEDS = {"rough": "bed/small", "smooth": "bed/smooth"}
 FLOWS = {"open": "0", "duct": "1"}
@@ -76,7 +77,7 @@ def run_point(root, model, bottom, flow, theta, end, nprocs):
         raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")
     with open(summary) as f:
         s = json.load(f)
-    return s, wall
+    return s, wall, case
 
 
 def pick(summary, *names, default=math.nan):
@@ -93,18 +94,32 @@ def pick(summary, *names, default=math.nan):
     return default
 
 
-def summary_row(summary, model, bottom, flow, theta, end, wall):
-    """The CSV row of one point from its transport summary (transport.json)."""
+def error_lower_bound(case, start):
+    """Lower bound of the error of q from the case's q(t) (transport.csv) after `start` [s]."""
+    from nearbedlib import timeseries
+    path = os.path.join(case, "transport.csv")
+    if not os.path.isfile(path) or math.isnan(start):
+        return math.nan
+    import numpy as np
+    record = np.genfromtxt(path, delimiter=",", names=True)
+    return timeseries.blocking_lower_bound(record["q"][record["time"] >= start - 1e-9])
+
+
+def summary_row(summary, model, bottom, flow, theta, end, wall, case=None):
+    """The CSV row of one point from its transport summary (transport.json) and, for the lower
+    bound of the error where there is no error bar, its record (case/transport.csv)."""
     s = summary
+    start = pick(s, "steady_from", "steady_from_s")
+    error = pick(s, "q_error", "q_uncertainty")
+    bound = error_lower_bound(case, start) if case and math.isnan(error) else math.nan
     return dict(model=model, bottom=bottom, flow=flow, Theta_target=theta,
                 Theta=pick(s, "Theta", "shields.force_balance"),
                 Theta_cfd=pick(s, "Theta_cfd", "shields.cfd"),
                 q=pick(s, "q", "transport.q"), Phi=pick(s, "Phi"), q_nu=pick(s, "q_nu"),
                 Ga=pick(s, "Ga"), Re_p=pick(s, "Re_p"), Re_bulk=pick(s, "Re_bulk", "Re_b"),
-                steady_from_s=pick(s, "steady_from", "steady_from_s"),
-                q_uncertainty=pick(s, "q_error", "q_uncertainty"), wall_s=round(wall, 1),
+                steady_from_s=start, q_uncertainty=error, wall_s=round(wall, 1),
                 end_s=end, steady=int(bool(s.get("steady", False))),
-                h_mobile_D=pick(s, "h_mobile_D"))
+                h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound)
 
 
 def read_rows(path):
@@ -131,8 +146,11 @@ def report(path, plot):
             v = float(law(r["Theta"]))
             return f"{r['q_nu'] / v:.2f}" if v > 0 else "-"
         rel = r["q_uncertainty"] / abs(r["q"]) if r["q"] else math.nan
+        rel_min = r["q_uncertainty_min"] / abs(r["q"]) if r["q"] else math.nan
         if r["Phi"] < 1e-9:
             phi = f"{r['Phi']:.1e} (at rest)"
+        elif math.isnan(rel) and not math.isnan(rel_min):
+            phi = f"{r['Phi']:.3g} +- >= {100 * rel_min:.0f} % (no plateau)"
         elif r.get("steady") == 0 or math.isnan(rel):
             phi = f"{r['Phi']:.3g} (not steady)"
         else:
@@ -221,8 +239,8 @@ def main():
 
         def run(point):
             model, bottom, flow, theta = point
-            s, wall = run_point(root, model, bottom, flow, theta, args.end, args.nprocs)
-            return summary_row(s, model, bottom, flow, theta, args.end, wall)
+            s, wall, case = run_point(root, model, bottom, flow, theta, args.end, args.nprocs)
+            return summary_row(s, model, bottom, flow, theta, args.end, wall, case)
 
         # the points are independent cases: each row is written as soon as its point is done
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:

@@ -93,12 +93,9 @@ class Blocking:
     levels: np.ndarray      # rows (block size, blocks, s_k, uncertainty of s_k)
 
 
-def blocking(x, min_blocks=MIN_BLOCKS):
-    """Flyvbjerg-Petersen blocking of x with the plateau criterion of Lee et al. (2011).
-
-    Raises RecordTooShort when no block size passes the criterion with min_blocks blocks."""
+def blocking_levels(x):
+    """Every level of the blocking of x: rows (block size, blocks, s_k, uncertainty of s_k)."""
     y = np.asarray(x, dtype=float)
-    n = len(y)
     rows = []
     size = 1
     while len(y) >= 2:
@@ -107,7 +104,24 @@ def blocking(x, min_blocks=MIN_BLOCKS):
         rows.append((size, k, s, s / math.sqrt(2.0 * (k - 1))))
         y = 0.5 * (y[0:k - 1:2] + y[1:k:2])
         size *= 2
-    levels = np.array(rows) if rows else np.zeros((0, 4))
+    return np.array(rows) if rows else np.zeros((0, 4))
+
+
+def blocking_lower_bound(x, min_blocks=MIN_BLOCKS):
+    """The largest blocked standard error s_k with at least min_blocks blocks: the error of the
+    mean is at least this when blocking finds no plateau (s_k still grows with the block)."""
+    levels = blocking_levels(x)
+    ok = levels[levels[:, 1] >= min_blocks] if len(levels) else levels
+    return float(ok[:, 2].max()) if len(ok) else math.nan
+
+
+def blocking(x, min_blocks=MIN_BLOCKS):
+    """Flyvbjerg-Petersen blocking of x with the plateau criterion of Lee et al. (2011).
+
+    Raises RecordTooShort when no block size passes the criterion with min_blocks blocks."""
+    n = len(x)
+    levels = blocking_levels(x)
+    rows = [tuple(r) for r in levels]
     if len(rows) == 0 or rows[0][2] == 0.0:
         if len(rows) and n >= min_blocks:             # a constant series: no fluctuation at all
             return Blocking(0.0, 0.0, 1, n, levels)

@@ -4,10 +4,11 @@ the columns end_s, steady and h_mobile_D existed."""
 import csv
 import math
 
+import numpy as np
 import pytest
 
 import sweep_bedload as sweep
-from nearbedlib import bedload_laws
+from nearbedlib import bedload_laws, timeseries
 
 
 def summary(theta, q, q_uncertainty, steady, phi_over_q=8.2e3):
@@ -66,3 +67,29 @@ def test_a_csv_without_the_later_columns_is_read(tmp_path, capsys):
     assert r["Theta"] == 0.3 and math.isnan(r["end_s"]) and math.isnan(r["steady"])
     sweep.report(str(path), str(tmp_path / "old.png"))
     assert "+- 2 %" in capsys.readouterr().out
+
+
+def test_a_record_without_plateau_gets_a_lower_bound_of_its_error(tmp_path, capsys):
+    """q(t) strongly correlated over its 10 s (AR(1), tau_int 49.5 frames): `nearbed transport`
+    gives no error bar; the sweep keeps the largest blocked error with 8 blocks as a bound."""
+    rng = np.random.default_rng(11)
+    t = np.arange(0.0, 10.005, 0.01)
+    x = np.empty(len(t))
+    prev = 0.0
+    for i in range(len(t)):
+        prev = 0.98 * prev + rng.normal(0.0, 1.0)
+        x[i] = prev
+    q = 6e-6 * (1 + 0.02 * x)
+    case = tmp_path / "case"
+    case.mkdir()
+    np.savetxt(case / "transport.csv", np.column_stack([t, q]), delimiter=",",
+               header="time,q", comments="")
+    row = sweep.summary_row(summary(0.3, float(q[t >= 0.5].mean()), None, False), "A1",
+                            "rough", "open", 0.3, 10, 1, case=str(case))
+    assert row["q_uncertainty_min"] == pytest.approx(
+        timeseries.blocking_lower_bound(q[t >= 2.7 - 1e-9]))     # from steady_from_s = 2.7
+    assert row["q_uncertainty_min"] > q.std() / math.sqrt(len(q))
+    path = tmp_path / "sweep.csv"
+    write(path, [row])
+    sweep.report(str(path), str(tmp_path / "sweep.png"))
+    assert "(no plateau)" in capsys.readouterr().out

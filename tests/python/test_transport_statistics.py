@@ -100,6 +100,29 @@ def test_too_short_for_the_error_estimate():
     assert "steady part too short" in str(err.value)
 
 
+def test_lower_bound_of_the_error_where_blocking_finds_no_plateau():
+    """AR(1) with tau_int = 49.5 samples over 1000 samples: no plateau with 8 blocks, so the
+    largest blocked error with 8 blocks or more bounds the true one from below; it is more
+    than the naive error of uncorrelated samples, and for white noise it is that naive error
+    (the plateau from the start, within its uncertainty)."""
+    phi, n, sd = 0.98, 1000, 1.0
+    tau_exact = (1 + phi) / (2 * (1 - phi))
+    err_exact = sd * math.sqrt(2 * tau_exact / n)
+    below = 0
+    for seed in range(20):
+        x = ar1(n, phi, sd, 100 + seed)
+        with pytest.raises(ts.RecordTooShort):
+            ts.blocking(x)
+        bound = ts.blocking_lower_bound(x)
+        assert bound > 2 * x.std() / math.sqrt(n)
+        below += bound < err_exact
+    assert below >= 18                    # a bound, up to the scatter of the blocked error
+    white = np.random.default_rng(7).normal(0.0, 1.0, 4096)
+    naive = white.std(ddof=1) / math.sqrt(len(white))
+    assert abs(ts.blocking_lower_bound(white) - naive) < 3 * naive / math.sqrt(2 * 8)
+    assert math.isnan(ts.blocking_lower_bound(white[:7]))      # fewer than 8 blocks at all
+
+
 def test_autocorrelation_that_does_not_decay():
     x = np.arange(200.0)           # a ramp: rho(t) decays over the whole record
     with pytest.raises(ts.RecordTooShort) as err:
