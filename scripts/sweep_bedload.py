@@ -156,7 +156,9 @@ def report(path, plot):
         else:
             phi = f"{r['Phi']:.3g} +- {100 * rel:.0f} %"
         steady = "-" if math.isnan(r["steady_from_s"]) else f"{r['steady_from_s']:.1f}"
-        mobile = "-" if math.isnan(r["h_mobile_D"]) else f"{r['h_mobile_D']:.2f}"
+        # at rest the mobile layer is that of the grains' noise, not of any transport
+        mobile = ("-" if math.isnan(r["h_mobile_D"]) or r["Phi"] < 1e-9
+                  else f"{r['h_mobile_D']:.2f}")
         end = "-" if math.isnan(r["end_s"]) else f"{r['end_s']:g}"
         print(f"| {r['model']} | {r['bottom']} | {r['flow']} | {r['Theta']:.3f} | "
               f"{r['Theta_cfd']:.3f} | {phi} | {r['q_nu']:.3g} | "
