@@ -17,6 +17,7 @@ import argparse
 import csv
 import math
 import os
+import re as re_module
 import tempfile
 
 import numpy as np
@@ -42,6 +43,16 @@ def reference():
 
 
 def run_point(root, hd, re, nz, variant):
+    """A = F_x / (3 pi mu D u(h)) of the coupled solver and the Re_p of its u(h)."""
+    r = fixed_particle(root, hd, re, nz, variant)
+    return r["A"], r["Re_ref"]
+
+
+def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divided"):
+    """One coupled run of the held sphere at h/D = hd, Re_p = re on nz cells over the depth,
+    with dem_steps DEM steps per fluid step and the void-fraction model void_fraction: a dict
+    of A, Re_ref (the Re_p of the measured u(h)), the case folder, the simulated time and the
+    solver's ExecutionTime (CPU) and ClockTime [s]."""
     model, self_induced = VARIANTS[variant]
     h = hd * D
     u_h = re * NU / D
@@ -53,22 +64,28 @@ def run_point(root, hd, re, nz, variant):
     end = math.ceil(max(10 * cell * cell / NU, 20 * dt) / dt) * dt
     n = (round(LX / cell), round(LY / cell), nz)
     name = f"h{hd:g}_Re{re:g}_nz{nz}_{variant}"
+    if (dem_steps, void_fraction) != (10, "divided"):
+        name += f"_N{dem_steps}_{void_fraction}"
     zc = (np.arange(nz) + 0.5) * cell
     u0 = "nonuniform List<vector> %d (%s)" % (
         n[0] * n[1] * nz, " ".join(f"({f / NU * (H * z - z * z / 2)!r} 0 0)"
                                    for z in zc for _ in range(n[0] * n[1])))
     case = cc.make_case(os.path.join(root, name), box=(LX, LY, H), cells=n, nu=NU, rho_f=RHO_F,
-                        dt=dt, end=end, write_interval=end, gravity=(0, 0, 0), dem_dt=dt / 10,
+                        dt=dt, end=end, write_interval=end, gravity=(0, 0, 0),
+                        dem_dt=dt / dem_steps,
                         dem_body=cc.particle_lines([(0.41 * LX, 0.47 * LY, h)], D, RHO_P),
                         drive={"drive": "pressureGradient", "gradP": f"({-f!r} 0 0)"},
                         fix_args=f"model {model}" + (" bed plane 0" if model == "A2" else ""),
-                        coupling={"selfInducedVelocity": self_induced}, u0=u0,
+                        coupling={"selfInducedVelocity": self_induced,
+                                  "voidFraction": void_fraction}, u0=u0,
                         dem_after="dump d all custom 10 dump.f id f_drag[1]\n"
                                   'dump_modify d format "%d %.12g"\n')
     script = os.path.join(case, "DEM", "in.coupled")      # held: not integrated
     text = open(script).read().replace("fix integr all nve/sphere\n", "")
     open(script, "w").write(text)
-    cc.run(case, timeout=3600)
+    proc = cc.run(case, timeout=3600)
+    clock = re_module.findall(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", proc.stdout,
+                              re_module.M)
     fx = read_dump(os.path.join(case, "DEM", "dump.f"))[-1][1]["f_drag[1]"][0]
     # undisturbed u(h): horizontal mean at height h over the cells far from the sphere
     times = [d for d in os.listdir(os.path.join(case, "CFD")) if d[0].isdigit() and d != "0"]
@@ -79,7 +96,9 @@ def run_point(root, hd, re, nz, variant):
     far = ((np.abs(xc - 0.41 * LX)[None, :] > 5 * D) | (np.abs(yc - 0.47 * LY)[:, None] > 5 * D))
     profile = np.array([u[k][far].mean() for k in range(nz)])
     u_ref = np.interp(h, np.concatenate([[0.0], zc]), np.concatenate([[0.0], profile]))
-    return fx / (3 * math.pi * RHO_F * NU * D * u_ref), u_ref * D / NU
+    return {"A": fx / (3 * math.pi * RHO_F * NU * D * u_ref), "Re_ref": u_ref * D / NU,
+            "case": case, "end_s": end, "execution_s": float(clock[-1][0]),
+            "clock_s": float(clock[-1][1])}
 
 
 def main():

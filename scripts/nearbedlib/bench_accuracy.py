@@ -1,0 +1,752 @@
+"""Run time against error (`nearbed bench accuracy`): the coupled bedload case (transport rate)
+and one fixed sphere near the bed (drag force), each against a reference run with the finest
+settings, over the coupling interval, the cells per diameter, the DEM time step, the
+void-fraction model and the drag model.
+
+Bedload. Every run is the case's own `Allrun` on one rank (`-np 1`: the solver's CPU time is
+then the whole cost, and no rank spins in MPI waiting for a descheduled partner on a shared
+machine) in a copy of cases/bedload, from the saved bed, for `end` simulated seconds. Its
+transport rate is what `nearbed transport` gives: the mean over the steady part (start by
+MSER-5) with the blocking standard error (docs/transport.md). A setting may be run from
+several initial states (`Allrun -shift`: the saved bed moved against the cells), whose means
+are combined by inverse variance; their scatter checks the blocking errors. The error of a
+setting is q / q_ref - 1 with the uncertainty of both means (independent runs); it is
+"within" 5 % when |error| + 2 sigma < 5 %, "beyond" when |error| - 2 sigma > 5 %. Cost: the
+solver's ExecutionTime (CPU) and ClockTime (wall) from its log over its time steps (the start-up
+and the first step left out), per simulated second. The cost is set by the settings, not by the
+state of the bed, so short runs (`--end 0.2`) measure it; the error needs the full length.
+
+Fixed particle. scripts/study_fixed_particle.py's held sphere (A = F_x / (3 pi mu D u(h))) at a
+few h/D at Re_p = 1, the same settings as axes; the error of a setting is the mean over the
+points of |A / A_ref - 1| against the finest settings, and beside it against the resolved
+reference (data/resolved_sphere.csv), the physical truth. The fluid there is steady, so the
+error has no statistical part.
+
+Every run appends a row to the ledger (data/bench_accuracy_runs.csv) as soon as it is done;
+runs already in it are not run again, so an interrupted benchmark resumes. The table
+(data/bench_accuracy.csv), the Pareto plot (data/bench_accuracy.png) and the printed table
+are made from the ledger (`--report` makes them without running).
+
+    nice -n 10 scripts/nearbed bench accuracy                    # everything (hours)
+    scripts/nearbed bench accuracy --part fixed                  # the fixed sphere (minutes)
+    scripts/nearbed bench accuracy --only default couple100      # some settings
+    scripts/nearbed bench accuracy --part bedload --end 0.2 --states 1   # bedload costs only
+    scripts/nearbed bench accuracy --report                      # table and plot only
+    scripts/nearbed bench accuracy --quick --out-dir /tmp/x      # smoke test (a minute)
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import environment
+
+# the initial states of --states N (Allrun -shift, in D): moved by fractions of a grain, so the
+# bed sits differently against the cells of every mesh of the benchmark
+SHIFTS = (0.0, 0.5, 0.25, 0.75)
+TOLERANCE = 0.05        # the error criterion of the issue: within 5 % of the reference
+COVERAGE = 2.0          # an error is resolved against TOLERANCE at this many standard errors
+
+# Allrun's defaults (cases/bedload/Allrun): an option is passed only where a setting differs,
+# so the default setting is the case's default run exactly
+ALLRUN_DEFAULTS = {"couple": 50, "dt": 1e-5, "mesh": "8x4x17", "voidfraction": "divided",
+                   "model": "A2"}
+BOX_D = (16, 8, 17)     # the case's box in grain diameters (blockMeshDict, D = 1 mm)
+
+
+@dataclass
+class Setting:
+    """One point of the benchmark: a label, the axis it varies, and its settings."""
+    label: str
+    axis: str
+    options: dict
+    shifts: tuple = (0.0,)      # initial states (Allrun -shift, in D)
+
+    def value(self, name):
+        return self.options.get(name, ALLRUN_DEFAULTS.get(name))
+
+
+def bedload_settings():
+    """The reference (the finest settings that the budget allows: cells of 1 D, a DEM step of
+    tHertz/57, a fluid step of 10 DEM steps, dt_f/tau_p = 0.036), the case's defaults, one
+    axis at a time from the defaults, and a combination. The DEM-step axis keeps the fluid step
+    (5e-4 s), the coupling-interval axis the DEM step (1e-5 s)."""
+    def dem(dt):
+        return Setting(f"dt{dt:g}", "DEM time step", {"dt": dt, "couple": round(5e-4 / dt)})
+
+    def couple(n):
+        return Setting(f"couple{n}", "coupling interval", {"couple": n})
+
+    def mesh(m):
+        return Setting(f"mesh{m}", "cells per diameter", {"mesh": m})
+    # in the order they run: the reference and the defaults, the candidate for faster defaults
+    # (twice the DEM step and twice the fluid step of the defaults), then roughly by cost
+    return [Setting("reference", "reference",
+                    {"couple": 10, "dt": 5e-6, "mesh": "16x8x17"}, (0.0, 0.5)),
+            Setting("default", "default", {}, (0.0, 0.5)),
+            Setting("fast", "combination", {"dt": 2e-5, "couple": 50}, (0.0, 0.5)),
+            couple(100), dem(5e-5), dem(2e-5), mesh("5x3x6"), mesh("8x4x9"),
+            # centre needs cells of 10 grain volumes (Allrun): against divided on those cells
+            Setting("centre", "void fraction", {"voidfraction": "centre", "mesh": "8x4x9"}),
+            Setting("standard", "drag model", {"model": "standard"}),
+            couple(25), mesh("16x8x17"), couple(10), dem(5e-6), couple(5), couple(1)]
+
+
+AXES = ("reference", "default", "coupling interval", "DEM time step", "cells per diameter",
+        "void fraction", "drag model", "combination")
+
+
+def by_axis(summaries):
+    """The table's order: the bedload settings, then the fixed sphere's; each grouped by axis,
+    in the order of AXES, then as they came."""
+    rank = {a: k for k, a in enumerate(AXES)}
+    return sorted(summaries, key=lambda s: (s.kind != "bedload", rank.get(s.axis, len(AXES))))
+
+
+def quick_bedload_settings():
+    """Smoke test: two settings on the default mesh, one initial state each."""
+    return [Setting("reference", "reference", {"couple": 10}),
+            Setting("default", "default", {})]
+
+
+def allrun_arguments(setting, shift, end):
+    args = ["-np", "1", "-end", f"{end:g}"]
+    for name in ("couple", "dt", "mesh", "voidfraction", "model"):
+        if setting.value(name) != ALLRUN_DEFAULTS[name]:
+            args += [f"-{name}", f"{setting.value(name):g}" if name == "dt" else
+                     str(setting.value(name))]
+    if shift:
+        args += ["-shift", f"{shift:g}"]
+    return args
+
+
+def cells_per_diameter(mesh):
+    """(horizontal, vertical) cells per grain diameter of an NXxNYxNZ mesh of the case's box;
+    horizontal: the geometric mean of x and y."""
+    nx, ny, nz = (int(v) for v in mesh.split("x"))
+    return math.sqrt(nx / BOX_D[0] * ny / BOX_D[1]), nz / BOX_D[2]
+
+
+# --------------------------------------------------------------------------- statistics
+
+def relative_error(value, error, ref, ref_error):
+    """value / ref - 1 and its standard error, the two means independent (first-order
+    propagation); NaN errors propagate."""
+    ratio = value / ref
+    spread = math.hypot(error / value if value else math.inf, ref_error / ref)
+    return ratio - 1.0, abs(ratio) * spread
+
+
+def combine(values, errors):
+    """Inverse-variance mean of independent estimates with their standard errors: (mean,
+    error, chi2 per degree of freedom or NaN for one estimate). One estimate without an error
+    is returned as it is; several, any without an error: the plain mean, error NaN."""
+    v = np.asarray(values, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    if len(v) == 0:
+        raise ValueError("no estimates to combine")
+    if not np.all(np.isfinite(e) & (e > 0)):
+        return float(v.mean()), math.nan, math.nan
+    w = 1.0 / e ** 2
+    mean = float(np.sum(w * v) / np.sum(w))
+    chi2 = float(np.sum(w * (v - mean) ** 2) / (len(v) - 1)) if len(v) > 1 else math.nan
+    return mean, float(1.0 / math.sqrt(np.sum(w))), chi2
+
+
+def verdict(err, sigma, tolerance=TOLERANCE, k=COVERAGE):
+    """'within' when |err| + k sigma < tolerance, 'beyond' when |err| - k sigma > tolerance,
+    else 'unresolved' (also without an uncertainty)."""
+    if not math.isfinite(sigma):
+        return "unresolved"
+    if abs(err) + k * sigma < tolerance:
+        return "within"
+    if abs(err) - k * sigma > tolerance:
+        return "beyond"
+    return "unresolved"
+
+
+def pareto_front(costs, errors):
+    """Indices of the points that no other point beats in both cost and |error| (lower or
+    equal in both, lower in one), sorted by cost."""
+    c = np.asarray(costs, dtype=float)
+    e = np.abs(np.asarray(errors, dtype=float))
+    front = []
+    for i in range(len(c)):
+        dominated = np.any((c <= c[i]) & (e <= e[i]) & ((c < c[i]) | (e < e[i])))
+        if not dominated:
+            front.append(i)
+    return sorted(front, key=lambda i: (c[i], e[i]))
+
+
+# --------------------------------------------------------------------------- the ledger
+
+RUN_COLUMNS = ["kind", "label", "axis", "shift", "point", "couple", "dt", "mesh", "cells_h",
+               "cells_z", "voidfraction", "model", "end_s", "value", "value_error",
+               "steady_from_s", "reference_value", "cpu_s", "wall_s", "case"]
+
+
+def read_ledger(path):
+    if not os.path.isfile(path):
+        return []
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    for r in rows:
+        for k in ("shift", "dt", "cells_h", "cells_z", "end_s", "value", "value_error",
+                  "steady_from_s", "reference_value", "cpu_s", "wall_s"):
+            r[k] = float(r[k]) if r[k] not in ("", "nan", "None") else math.nan
+        r["couple"] = int(r["couple"])
+    return rows
+
+
+def run_key(row):
+    end = round(row["end_s"], 9) if row["kind"] == "bedload" else None
+    return (row["kind"], row["label"], row["shift"], row["point"], end)
+
+
+class Ledger:
+    """The per-run CSV, appended to by several worker threads."""
+
+    def __init__(self, path):
+        self.path = path
+        self.lock = threading.Lock()
+        if not os.path.isfile(path):
+            os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+            with open(path, "w", newline="") as f:
+                f.write("# runs of `nearbed bench accuracy` "
+                        "(scripts/nearbedlib/bench_accuracy.py): "
+                        "value is q [m^2/s] (bedload) or A (fixed particle), cpu_s and wall_s the "
+                        "solver's ExecutionTime and ClockTime\n")
+                csv.DictWriter(f, fieldnames=RUN_COLUMNS).writeheader()
+
+    def keys(self):
+        """What identifies a run: a bedload run's length too (runs of another --end are other
+        runs; a held sphere's length follows from its cells)."""
+        return {run_key(r) for r in read_ledger(self.path)}
+
+    def add(self, row):
+        with self.lock, open(self.path, "a", newline="") as f:
+            csv.DictWriter(f, fieldnames=RUN_COLUMNS).writerow(row)
+
+
+# --------------------------------------------------------------------------- runs
+
+def solver_times(log):
+    """The solver's ExecutionTime and ClockTime [s] over its time steps: the last step's less
+    the first's (the start-up, reading the bed and building the DEM, is left out: it is not a
+    cost per simulated second, and would weigh most on the cheapest settings)."""
+    with open(log, errors="replace") as f:
+        found = re.findall(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", f.read(), re.M)
+    if len(found) < 2:
+        raise RuntimeError(f"{log}: fewer than two ExecutionTime lines (time steps)")
+    return (float(found[-1][0]) - float(found[0][0]),
+            float(found[-1][1]) - float(found[0][1]))
+
+
+def finished(case, args):
+    """Whether case holds a finished run of Allrun with these arguments (Allrun.args, written
+    before the run; the solver's log ends, the transport summary is written)."""
+    try:
+        with open(os.path.join(case, "Allrun.args")) as f:
+            same = f.read().split() == args
+        with open(os.path.join(case, "CFD", "log.nearbedFoam"), errors="replace") as f:
+            ended = f.read().rstrip().endswith("End")
+    except OSError:
+        return False
+    return same and ended and os.path.isfile(os.path.join(case, "transport.json"))
+
+
+def run_bedload(root, setting, shift, end):
+    """One run of the case's Allrun in root/<label>_shift<shift> (a finished one with the same
+    arguments is taken as it is); the ledger row."""
+    import json
+    case = os.path.join(root, f"{setting.label}_shift{shift:g}")
+    args = allrun_arguments(setting, shift, end)
+    if not finished(case, args):
+        log = os.path.join(case, "CFD", "log.nearbedFoam")
+        if os.path.isfile(log) and time.time() - os.path.getmtime(log) < 120:
+            raise RuntimeError(f"{case}: its solver log changed within the last two minutes: "
+                               f"another run is going on there")
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(environment.CASES / "bedload", case, ignore=shutil.ignore_patterns(
+            "processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK",
+            "transport.csv", "transport.json", "transport*.png", "log.*", "Allrun.*"))
+        with open(os.path.join(case, "Allrun.args"), "w") as f:
+            f.write(" ".join(args) + "\n")
+        env = environment.run_environment(openfoam=True)
+        env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
+        with open(os.path.join(case, "Allrun.log"), "w") as out:
+            proc = subprocess.run([os.path.join(case, "Allrun")] + args, env=env, stdout=out,
+                                  stderr=subprocess.STDOUT)
+        if proc.returncode != 0:
+            with open(os.path.join(case, "Allrun.log"), errors="replace") as f:
+                raise RuntimeError(f"{case}: Allrun {' '.join(args)} failed "
+                                   f"({proc.returncode}):\n" + f.read()[-3000:])
+    with open(os.path.join(case, "transport.json")) as f:
+        s = json.load(f)
+    cpu, wall = solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+    ch, cz = cells_per_diameter(setting.value("mesh"))
+    err = s.get("q_uncertainty")
+    return dict(kind="bedload", label=setting.label, axis=setting.axis, shift=shift, point="",
+                couple=setting.value("couple"), dt=setting.value("dt"),
+                mesh=setting.value("mesh"), cells_h=ch, cells_z=cz,
+                voidfraction=setting.value("voidfraction"), model=setting.value("model"),
+                end_s=end, value=s["q"], value_error=math.nan if err is None else err,
+                steady_from_s=s.get("steady_from_s") or math.nan, reference_value=math.nan,
+                cpu_s=cpu, wall_s=wall, case=os.path.relpath(case, os.path.dirname(root)))
+
+
+def fixed_settings():
+    """The held sphere: reference on cells of 1 D (10 over the depth), one DEM step per fluid
+    step, divided, A2; cells of 1.43, 2 and 3.33 D, 10 and 100 DEM steps per fluid step (a held
+    sphere has no DEM time step of its own: dt_DEM = dt_f / N), the centre void fraction and
+    the standard and ewy laws and A2 with the self-induced velocity removed (stokeslet), on
+    1 D and 2 D cells. A held sphere in a steady flow tests the fluid's side only: the
+    coupling interval changes nothing but the DEM steps between two identical drags."""
+    ref = {"nz": 10, "couple": 1, "voidfraction": "divided", "model": "A2"}
+
+    def s(label, axis, **kw):
+        return Setting(label, axis, dict(ref, **kw))
+    out = [s("reference", "reference")]
+    out += [s(f"cells{nz}", "cells per diameter", nz=nz) for nz in (7, 5, 3)]
+    out += [s(f"couple{n}", "coupling interval", couple=n) for n in (10, 100)]
+    for nz in (10, 5):
+        tag = "" if nz == 10 else f"_cells{nz}"
+        out += [s(f"centre{tag}", "void fraction", nz=nz, voidfraction="centre"),
+                s(f"standard{tag}", "drag model", nz=nz, model="standard"),
+                s(f"ewy{tag}", "drag model", nz=nz, model="ewy"),
+                s(f"stokeslet{tag}", "drag model", nz=nz, model="A2+stokeslet")]
+    return out
+
+
+def quick_fixed_settings():
+    ref = {"nz": 4, "couple": 1, "voidfraction": "divided", "model": "A2"}
+    return [Setting("reference", "reference", dict(ref)),
+            Setting("cells3", "cells per diameter", dict(ref, nz=3))]
+
+
+FIXED_POINTS = ((0.52, 1.0), (1.0, 1.0), (2.5, 1.0), (5.0, 1.0))
+
+
+def run_fixed(root, setting, point, resolved):
+    """One held-sphere run (scripts/study_fixed_particle.py); the ledger row."""
+    import study_fixed_particle as sfp    # scripts/ is on sys.path (scripts/nearbed, tests)
+    hd, re_p = point
+    o = setting.options
+    folder = os.path.join(root, setting.label, f"h{hd:g}_Re{re_p:g}")
+    shutil.rmtree(folder, ignore_errors=True)       # a case left there would be resumed
+    t0 = time.time()
+    r = sfp.fixed_particle(folder, hd, re_p, o["nz"], o["model"], dem_steps=o["couple"],
+                           void_fraction=o["voidfraction"])
+    wall = time.time() - t0     # ClockTime counts whole seconds
+    cell = 10.0 / o["nz"]
+    return dict(kind="fixed", label=setting.label, axis=setting.axis, shift=0.0,
+                point=f"{hd:g}:{re_p:g}", couple=o["couple"], dt=math.nan,
+                mesh=f"nz{o['nz']}", cells_h=1 / cell, cells_z=1 / cell,
+                voidfraction=o["voidfraction"], model=o["model"], end_s=r["end_s"],
+                value=r["A"], value_error=0.0, steady_from_s=math.nan,
+                reference_value=resolved.get((hd, re_p), math.nan),
+                cpu_s=r["execution_s"], wall_s=wall,
+                case=os.path.relpath(r["case"], os.path.dirname(root)))
+
+
+# --------------------------------------------------------------------------- the table
+
+@dataclass
+class Summary:
+    """One setting of the table."""
+    kind: str
+    label: str
+    axis: str
+    runs: list
+    value: float = math.nan
+    value_error: float = math.nan
+    chi2: float = math.nan
+    error: float = math.nan
+    error_uncertainty: float = math.nan
+    error_resolved: float = math.nan
+    cpu_per_s: float = math.nan
+    wall_per_s: float = math.nan
+    speedup_cpu: float = math.nan
+    speedup_wall: float = math.nan
+    verdict: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+def summarise_bedload(rows):
+    """One Summary per label (in the order of first appearance), the reference first."""
+    labels = list(dict.fromkeys(r["label"] for r in rows))
+    out = []
+    for label in labels:
+        rs = [r for r in rows if r["label"] == label]
+        mean, err, chi2 = combine([r["value"] for r in rs], [r["value_error"] for r in rs])
+        sim = sum(r["end_s"] for r in rs)
+        out.append(Summary("bedload", label, rs[0]["axis"], rs, mean, err, chi2,
+                           cpu_per_s=sum(r["cpu_s"] for r in rs) / sim,
+                           wall_per_s=sum(r["wall_s"] for r in rs) / sim))
+    ref = next((s for s in out if s.label == "reference"), None)
+    if ref is None:
+        return out
+    for s in out:
+        s.error, s.error_uncertainty = relative_error(s.value, s.value_error, ref.value,
+                                                      ref.value_error)
+        if s is ref:            # against itself: no error
+            s.error, s.error_uncertainty = 0.0, 0.0
+        s.verdict = "reference" if s is ref else verdict(s.error, s.error_uncertainty)
+        s.speedup_cpu = ref.cpu_per_s / s.cpu_per_s
+        s.speedup_wall = ref.wall_per_s / s.wall_per_s
+    return out
+
+
+def summarise_fixed(rows):
+    """Per label: the mean over the points of |A / A_ref - 1| against the finest settings
+    (points where both ran), its largest, and the mean |A / A_resolved - 1|; cost: the sum
+    over the points per simulated second (the runs last ten viscous times of a cell, longer on
+    coarser cells)."""
+    labels = list(dict.fromkeys(r["label"] for r in rows))
+    ref = {r["point"]: r for r in rows if r["label"] == "reference"}
+    out = []
+    for label in labels:
+        rs = [r for r in rows if r["label"] == label]
+        s = Summary("fixed", label, rs[0]["axis"], rs, value_error=0.0)
+        s.value = float(np.mean([r["value"] for r in rs]))
+        s.error_resolved = float(np.mean([abs(r["value"] / r["reference_value"] - 1)
+                                          for r in rs]))
+        s.cpu_per_s = sum(r["cpu_s"] for r in rs) / sum(r["end_s"] for r in rs)
+        s.wall_per_s = sum(r["wall_s"] for r in rs) / sum(r["end_s"] for r in rs)
+        both = [r for r in rs if r["point"] in ref]
+        if both:
+            e = [abs(r["value"] / ref[r["point"]]["value"] - 1) for r in both]
+            s.error, s.error_uncertainty = float(np.mean(e)), 0.0
+            s.extra["max_error"] = float(np.max(e))
+            base = [ref[r["point"]] for r in both]
+
+            def rate(runs, key):
+                return sum(r[key] for r in runs) / sum(r["end_s"] for r in runs)
+            s.speedup_cpu = rate(base, "cpu_s") / rate(both, "cpu_s")
+            s.speedup_wall = rate(base, "wall_s") / rate(both, "wall_s")
+            s.verdict = "reference" if label == "reference" else verdict(s.error, 0.0)
+        out.append(s)
+    return out
+
+
+TABLE_COLUMNS = ["kind", "label", "axis", "couple", "dt", "mesh", "cells_h", "cells_z",
+                 "voidfraction", "model", "runs", "simulated_s", "value", "value_error",
+                 "chi2", "error", "error_uncertainty", "verdict", "error_resolved",
+                 "max_error", "cpu_per_s", "wall_per_s", "speedup_cpu", "speedup_wall"]
+
+
+def table_rows(summaries):
+    out = []
+    for s in summaries:
+        r = s.runs[0]
+        out.append(dict(kind=s.kind, label=s.label, axis=s.axis, couple=r["couple"], dt=r["dt"],
+                        mesh=r["mesh"], cells_h=r["cells_h"], cells_z=r["cells_z"],
+                        voidfraction=r["voidfraction"], model=r["model"], runs=len(s.runs),
+                        simulated_s=sum(x["end_s"] for x in s.runs), value=s.value,
+                        value_error=s.value_error, chi2=s.chi2, error=s.error,
+                        error_uncertainty=s.error_uncertainty, verdict=s.verdict,
+                        error_resolved=s.error_resolved,
+                        max_error=s.extra.get("max_error", math.nan), cpu_per_s=s.cpu_per_s,
+                        wall_per_s=s.wall_per_s, speedup_cpu=s.speedup_cpu,
+                        speedup_wall=s.speedup_wall))
+    return out
+
+
+def write_table(path, rows):
+    with open(path, "w", newline="") as f:
+        f.write("# `nearbed bench accuracy`: per setting, bedload: q [m^2/s] (inverse-variance "
+                "mean of its runs), error = q/q_ref - 1 with its standard error; cpu_per_s and "
+                "wall_per_s the solver's CPU and wall time per simulated second; fixed: A "
+                "(mean over the points), error = mean |A/A_ref - 1|, error_resolved = mean "
+                "|A/A_resolved - 1|, cpu_per_s over all its points and their simulated time; "
+                "speedup: reference cost / cost\n")
+        w = csv.DictWriter(f, fieldnames=TABLE_COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def _pct(x, digits=1):
+    return "-" if not math.isfinite(x) else f"{100 * x:+.{digits}f} %"
+
+
+def markdown(summaries):
+    lines = []
+    bed = [s for s in summaries if s.kind == "bedload"]
+    if bed:
+        lines += ["| setting | axis | couple | dt [s] | mesh | void fraction | model | runs | "
+                  "q [m^2/s] | error vs reference | verdict (5 %, 2 sigma) | CPU s / s | "
+                  "wall s / s | speed-up CPU | speed-up wall |",
+                  "|---|---|---:|---:|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|"]
+        for s in bed:
+            r = s.runs[0]
+            q = (f"{s.value:.4e} +- {s.value_error:.1e}" if math.isfinite(s.value_error)
+                 else f"{s.value:.4e} +- n/a")
+            e = (f"{_pct(s.error)} +- {100 * s.error_uncertainty:.1f} %"
+                 if math.isfinite(s.error_uncertainty) else _pct(s.error))
+            lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "
+                         f"{r['voidfraction']} | {r['model']} | {len(s.runs)} | {q} | {e} | "
+                         f"{s.verdict} | {s.cpu_per_s:.1f} | {s.wall_per_s:.1f} | "
+                         f"{s.speedup_cpu:.2f} | {s.speedup_wall:.2f} |")
+    fixed = [s for s in summaries if s.kind == "fixed"]
+    if fixed:
+        if lines:
+            lines.append("")
+        lines += ["| setting | axis | cells/D | couple | void fraction | model | points | "
+                  "mean A | mean abs. error vs reference (largest) | mean abs. error vs "
+                  "resolved | CPU s / s | speed-up CPU |",
+                  "|---|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|"]
+        for s in fixed:
+            r = s.runs[0]
+            e = (f"{100 * s.error:.2f} % ({100 * s.extra.get('max_error', math.nan):.2f} %)"
+                 if math.isfinite(s.error) else "-")
+            lines.append(f"| {s.label} | {s.axis} | {r['cells_h']:.2f} | {r['couple']} | "
+                         f"{r['voidfraction']} | {r['model']} | {len(s.runs)} | {s.value:.4f} | "
+                         f"{e} | {100 * s.error_resolved:.1f} % | {s.cpu_per_s:.1f} | "
+                         f"{s.speedup_cpu:.2f} |")
+    return "\n".join(lines)
+
+
+def replica_check(summaries):
+    """Lines on the settings run from several initial states: their chi2 per degree of
+    freedom against the blocking errors (about 1 when the errors are right)."""
+    out = []
+    for s in summaries:
+        if s.kind == "bedload" and len(s.runs) > 1:
+            qs = ", ".join(f"{r['value']:.4e} +- {r['value_error']:.1e} (shift {r['shift']:g})"
+                           for r in s.runs)
+            out.append(f"  {s.label}: {qs}; chi2/dof = {s.chi2:.2f}")
+    return out
+
+
+def fastest_within(summaries, tolerance=TOLERANCE):
+    """Per kind, the cheapest setting (CPU) whose error is within the tolerance at COVERAGE
+    standard errors, with its speed-up over the reference."""
+    out = []
+    for kind in ("bedload", "fixed"):
+        ok = [s for s in summaries if s.kind == kind and s.verdict == "within"]
+        if not ok:
+            if any(s.kind == kind for s in summaries):
+                out.append(f"{kind}: no setting is resolved within {100 * tolerance:g} % of the "
+                           f"reference")
+            continue
+        best = min(ok, key=lambda s: s.cpu_per_s)
+        out.append(f"{kind}: cheapest within {100 * tolerance:g} % of the reference "
+                   f"({COVERAGE:g} standard errors): {best.label}, error {_pct(best.error)} +- "
+                   f"{100 * best.error_uncertainty:.1f} %, {best.speedup_cpu:.2f} x faster (CPU), "
+                   f"{best.speedup_wall:.2f} x (wall)")
+    # the held sphere's finest settings are not its truth (on cells of D and below it sees
+    # its own disturbance): the setting nearest the resolved drag, and the Pareto front there
+    fixed = [s for s in summaries if s.kind == "fixed" and math.isfinite(s.error_resolved)]
+    if fixed:
+        near = min(fixed, key=lambda s: s.error_resolved)
+        front = pareto_front([s.cpu_per_s for s in fixed], [s.error_resolved for s in fixed])
+        out.append(f"fixed: nearest the resolved drag: {near.label}, mean |A/A_resolved - 1| "
+                   f"{100 * near.error_resolved:.1f} %, {near.speedup_cpu:.2f} x the reference's "
+                   f"speed (CPU); Pareto front against the resolved drag: " + ", ".join(
+                       f"{fixed[i].label} ({100 * fixed[i].error_resolved:.1f} %, "
+                       f"{fixed[i].cpu_per_s:.1f} CPU s/s)" for i in front))
+    return out
+
+
+def plot(path, summaries, time_kind="cpu"):
+    """Error against cost per setting, log axes, one panel per kind, the Pareto front joined."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    kinds = [k for k in ("bedload", "fixed") if any(s.kind == k for s in summaries)]
+    fig, axes = plt.subplots(1, len(kinds), figsize=(6.5 * len(kinds), 5), squeeze=False)
+    floor = 1e-4            # |error| shown on a log axis: the reference (0) and smaller at this
+    for ax, kind in zip(axes[0], kinds):
+        ss = [s for s in summaries if s.kind == kind and math.isfinite(s.error)]
+        cost = np.array([s.cpu_per_s if time_kind == "cpu" else s.wall_per_s for s in ss])
+        err = np.array([max(abs(s.error), floor) for s in ss])
+        sig = np.array([s.error_uncertainty if math.isfinite(s.error_uncertainty) else 0.0
+                        for s in ss])
+        axes_names = list(dict.fromkeys(s.axis for s in ss))
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for s, c, e, u in zip(ss, cost, err, sig):
+            col = colours[axes_names.index(s.axis) % len(colours)]
+            lo = min(u, e - floor)
+            ax.errorbar([c], [e], yerr=[[lo], [u]], fmt="o", color=col, ms=5, capsize=2)
+            ax.annotate(s.label, (c, e), fontsize=7, xytext=(4, 3), textcoords="offset points")
+        for name in axes_names:
+            ax.plot([], [], "o", color=colours[axes_names.index(name) % len(colours)],
+                    label=name)
+        front = pareto_front(cost, err)
+        if kind == "fixed":
+            # open: against the resolved drag (the truth the finest settings miss)
+            res = np.array([max(s.error_resolved, floor) for s in ss])
+            ax.plot(cost, res, "o", mfc="none", color="0.3", ms=6,
+                    label="mean |A / A_resolved - 1| (open)")
+            fr = pareto_front(cost, res)
+            ax.plot(cost[fr], res[fr], ":", color="0.3", lw=1, label="Pareto front, resolved")
+        if any(s.label == "reference" for s in ss):
+            ax.text(0.99, 0.01, f"the reference (error 0) is drawn at {floor:g}",
+                    transform=ax.transAxes, ha="right", va="bottom", fontsize=7)
+        ax.plot(cost[front], err[front], "-", color="0.4", lw=1, label="Pareto front")
+        ax.axhline(TOLERANCE, color="r", lw=0.8, ls="--", label=f"{100 * TOLERANCE:g} %")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        unit = "CPU" if time_kind == "cpu" else "wall"
+        ax.set_xlabel(f"solver {unit} time per simulated second [s]")
+        ax.set_ylabel("|q / q_ref - 1| (error bars: 1 standard error)" if kind == "bedload"
+                      else "mean |A / A_ref - 1| over the points (filled: against the "
+                           "finest settings)")
+        ax.set_title("bedload case: transport rate" if kind == "bedload"
+                     else "fixed sphere near the bed: drag", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------- command
+
+def cmd_accuracy(args):
+    quick = args.quick
+    # a smoke test's rows must not join the measured ledger of data/
+    tmp = os.environ.get("TMPDIR", "/tmp")
+    out_dir = args.out_dir or (os.path.join(tmp, "nearbed_accuracy_quick") if quick
+                               else str(environment.DATA))
+    os.makedirs(out_dir, exist_ok=True)
+    ledger_path = args.runs or os.path.join(out_dir, "bench_accuracy_runs.csv")
+    table_path = args.out or os.path.join(out_dir, "bench_accuracy.csv")
+    plot_path = args.plot or os.path.join(out_dir, "bench_accuracy.png")
+    end = args.end if args.end is not None else (0.02 if quick else 15.0)
+    parts = ("bedload", "fixed") if args.part == "both" else (args.part,)
+    bed = quick_bedload_settings() if quick else bedload_settings()
+    fixed = quick_fixed_settings() if quick else fixed_settings()
+    if args.only:
+        known = {s.label for s in bed + fixed}
+        unknown = [x for x in args.only if x not in known]
+        if unknown:
+            raise SystemExit(f"nearbed bench accuracy: --only {' '.join(unknown)}: unknown; "
+                             f"settings: {', '.join(sorted(known))}")
+        bed = [s for s in bed if s.label in args.only]
+        fixed = [s for s in fixed if s.label in args.only]
+    points = (tuple(tuple(float(v) for v in p.split(":")) for p in args.points) if args.points
+              else ((1.0, 1.0),) if quick else FIXED_POINTS)
+    ledger = Ledger(ledger_path)
+
+    if not args.report:
+        root = args.keep or os.path.join(tmp, "nearbed_accuracy_quick/cases" if quick
+                                         else "nearbed_accuracy")
+        have = ledger.keys()
+        failures = []
+        if "fixed" in parts:
+            import study_fixed_particle as sfp
+            resolved = sfp.reference()
+            for s in fixed:
+                for p in points:
+                    if ("fixed", s.label, 0.0, f"{p[0]:g}:{p[1]:g}", None) in have:
+                        continue
+                    row = run_fixed(os.path.join(root, "fixed"), s, p, resolved)
+                    ledger.add(row)
+                    print(f"fixed {s.label:14s} h/D {p[0]:g} Re_p {p[1]:g}: A = {row['value']:.4f}"
+                          f" (resolved {row['reference_value']:.4f}), CPU {row['cpu_s']:.1f} s",
+                          flush=True)
+        if "bedload" in parts:
+            # interleaved: one initial state of every setting, then the next
+            todo = [(s, sh) for s in bed for sh in (SHIFTS[:args.states] if args.states
+                                                    else s.shifts)
+                    if ("bedload", s.label, float(sh), "", round(end, 9)) not in have]
+
+            def work(item):
+                s, sh = item
+                t0 = time.time()
+                try:
+                    row = run_bedload(os.path.join(root, "bedload"), s, sh, end)
+                except Exception as err:      # the others go on; reported at the end
+                    failures.append(str(err))
+                    print(f"bedload {s.label} shift {sh:g}: FAILED\n{err}", file=sys.stderr,
+                          flush=True)
+                    return
+                ledger.add(row)
+                print(f"bedload {s.label:12s} shift {sh:g}: q = {row['value']:.4e} +- "
+                      f"{row['value_error']:.1e} m^2/s (steady from {row['steady_from_s']:.2f} s)"
+                      f", CPU {row['cpu_s']:.0f} s, wall {row['wall_s']:.0f} s "
+                      f"({time.time() - t0:.0f} s with Allrun)", flush=True)
+            with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+                list(pool.map(work, todo))
+        if failures:
+            print(f"nearbed bench accuracy: {len(failures)} run(s) failed (above)",
+                  file=sys.stderr)
+
+    rows = read_ledger(ledger_path)
+    rows = [r for r in rows if r["kind"] in parts]
+    # the bedload table is of one run length: q of a shorter run has a different spin-up share
+    ends = sorted({r["end_s"] for r in rows if r["kind"] == "bedload"})
+    if ends and not any(abs(e - end) < 1e-9 for e in ends):
+        print(f"nearbed bench accuracy: the ledger's bedload runs are of "
+              f"{', '.join(f'{e:g}' for e in ends)} s, none of --end {end:g} s", file=sys.stderr)
+    rows = [r for r in rows if r["kind"] != "bedload" or abs(r["end_s"] - end) < 1e-9]
+    summaries = []
+    if "bedload" in parts:
+        summaries += summarise_bedload([r for r in rows if r["kind"] == "bedload"])
+    if "fixed" in parts:
+        summaries += summarise_fixed([r for r in rows if r["kind"] == "fixed"])
+    if not summaries:
+        raise SystemExit(f"nearbed bench accuracy: no runs in {ledger_path}")
+    summaries = by_axis(summaries)
+    write_table(table_path, table_rows(summaries))
+    plot(plot_path, summaries, args.time)
+    print(markdown(summaries))
+    check = replica_check(summaries)
+    if check:
+        print("\nsettings run from several initial states (chi2/dof of their means against "
+              "the blocking errors):")
+        print("\n".join(check))
+    for line in fastest_within(summaries):
+        print(line)
+    print(f"\nwrote {table_path}, {plot_path} (runs: {ledger_path})")
+    return 1 if not args.report and failures else 0
+
+
+def add_subcommand(benches):
+    """`nearbed bench accuracy`, a parser of the `bench` group."""
+    add_arguments(benches.add_parser(
+        "accuracy", help="run time against error of the bedload case and a fixed sphere",
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter))
+
+
+def add_arguments(p):
+    p.add_argument("--part", choices=("both", "bedload", "fixed"), default="both",
+                   help="the bedload case, the fixed sphere or both (default)")
+    p.add_argument("--only", nargs="+", metavar="LABEL",
+                   help="only these settings (labels of the table; the reference is needed "
+                        "for the errors)")
+    p.add_argument("--end", type=float, default=None,
+                   help="simulated seconds per bedload run (default 15: the steady state "
+                        "starts after about 3 s)")
+    p.add_argument("--states", type=int, choices=range(1, len(SHIFTS) + 1), metavar="N",
+                   help="initial states per bedload setting, the bed shifted by "
+                        f"{', '.join(f'{x:g}' for x in SHIFTS)} D (default: 2 for the reference, "
+                        "the defaults and the candidate, 1 for the others)")
+    p.add_argument("--points", nargs="+", metavar="H:RE",
+                   help="h/D:Re_p points of the fixed sphere (default 0.52:1 1:1 2.5:1 5:1)")
+    p.add_argument("--jobs", type=int, default=2,
+                   help="bedload runs at a time, one rank each (default 2)")
+    p.add_argument("--keep", help="run the cases here (default $TMPDIR/nearbed_accuracy)")
+    p.add_argument("--out-dir", help="folder of the outputs (default data/; with --quick "
+                                      "$TMPDIR/nearbed_accuracy_quick)")
+    p.add_argument("--runs", help="the ledger of runs (default OUT_DIR/bench_accuracy_runs.csv)")
+    p.add_argument("--out", help="the table (default OUT_DIR/bench_accuracy.csv)")
+    p.add_argument("--plot", help="the Pareto plot (default OUT_DIR/bench_accuracy.png)")
+    p.add_argument("--time", choices=("cpu", "wall"), default="cpu",
+                   help="the cost axis of the plot (default cpu: robust on a shared machine)")
+    p.add_argument("--report", action="store_true",
+                   help="do not run: the table and the plot of the ledger")
+    p.add_argument("--quick", action="store_true",
+                   help="smoke test: two bedload settings of 0.02 s, one fixed point on "
+                        "coarse cells")
+    p.set_defaults(func=cmd_accuracy)

@@ -1,0 +1,210 @@
+"""The pure parts of `nearbed bench accuracy` (scripts/nearbedlib/bench_accuracy.py): the error
+against the reference with its uncertainty, the combination of runs from several initial states,
+the 5 % verdict, the Pareto front, the per-setting summary of a ledger, and the Allrun
+arguments of a setting. Known inputs, values worked by hand."""
+import math
+
+import numpy as np
+import pytest
+
+from nearbedlib import bench_accuracy as ba
+
+
+def test_relative_error_and_its_uncertainty():
+    # 1.05 +- 0.021 against 1.00 +- 0.02: 5 %, relative errors 2 % and 2 % in quadrature
+    e, s = ba.relative_error(1.05, 0.021, 1.0, 0.02)
+    assert e == pytest.approx(0.05)
+    assert s == pytest.approx(1.05 * math.sqrt(0.02 ** 2 + 0.02 ** 2))
+    # an exact reference leaves the run's own relative error, scaled by the ratio
+    e, s = ba.relative_error(0.9, 0.009, 2.0, 0.0)
+    assert e == pytest.approx(-0.55)
+    assert s == pytest.approx(0.45 * 0.01)
+
+
+def test_relative_error_against_sampling():
+    """The first-order propagation against the spread of the ratio of two normal samples
+    with small relative errors."""
+    rng = np.random.default_rng(3)
+    a = rng.normal(3.0, 0.03, 200000)
+    b = rng.normal(2.0, 0.04, 200000)
+    _, s = ba.relative_error(3.0, 0.03, 2.0, 0.04)
+    assert np.std(a / b - 1) == pytest.approx(s, rel=0.02)
+
+
+def test_relative_error_without_uncertainty_is_nan():
+    e, s = ba.relative_error(1.1, math.nan, 1.0, 0.01)
+    assert e == pytest.approx(0.1) and math.isnan(s)
+
+
+def test_combine_inverse_variance():
+    mean, err, chi2 = ba.combine([1.0, 1.2], [0.1, 0.1])
+    assert mean == pytest.approx(1.1)
+    assert err == pytest.approx(0.1 / math.sqrt(2))
+    assert chi2 == pytest.approx(2.0)                  # (0.1/0.1)^2 + (0.1/0.1)^2, 1 dof
+    mean, err, chi2 = ba.combine([1.0, 2.0], [0.1, 0.2])   # weights 100 and 25
+    assert mean == pytest.approx(1.2)
+    assert err == pytest.approx(1 / math.sqrt(125))
+    assert chi2 == pytest.approx(100 * 0.2 ** 2 + 25 * 0.8 ** 2)
+
+
+def test_combine_one_or_without_errors():
+    assert ba.combine([2.5], [0.1])[:2] == (2.5, pytest.approx(0.1))
+    assert math.isnan(ba.combine([2.5], [0.1])[2])
+    mean, err, chi2 = ba.combine([1.0, 2.0], [0.1, math.nan])
+    assert mean == 1.5 and math.isnan(err) and math.isnan(chi2)
+    with pytest.raises(ValueError):
+        ba.combine([], [])
+
+
+@pytest.mark.parametrize("err,sigma,expected", [
+    (0.01, 0.01, "within"),         # 0.01 + 0.02 < 0.05
+    (-0.02, 0.014, "within"),       # 0.048
+    (-0.02, 0.016, "unresolved"),   # 0.052: 2 sigma reach beyond 5 %
+    (0.04, 0.01, "unresolved"),     # 0.02 .. 0.06
+    (0.10, 0.02, "beyond"),         # 0.06 > 0.05
+    (-0.08, 0.01, "beyond"),
+    (0.0, math.nan, "unresolved"),
+])
+def test_verdict(err, sigma, expected):
+    assert ba.verdict(err, sigma) == expected
+
+
+def test_pareto_front():
+    costs = [1.0, 2.0, 3.0, 4.0, 0.5]
+    errors = [0.5, 0.1, 0.2, 0.05, -0.9]        # |error| counts
+    assert ba.pareto_front(costs, errors) == [4, 0, 1, 3]   # 2 is beaten by 1
+    # a tie is not a domination; a point equal in cost and worse in error is
+    assert ba.pareto_front([1, 1, 1], [0.1, 0.1, 0.2]) == [0, 1]
+    assert ba.pareto_front([2.0], [0.3]) == [0]
+
+
+def row(label, value, error, cpu, wall, end=15.0, axis="x", shift=0.0):
+    return dict(kind="bedload", label=label, axis=axis, shift=shift, point="", couple=50,
+                dt=1e-5, mesh="8x4x17", cells_h=0.5, cells_z=1.0, voidfraction="divided",
+                model="A2", end_s=end, value=value, value_error=error, steady_from_s=3.0,
+                reference_value=math.nan, cpu_s=cpu, wall_s=wall, case="")
+
+
+def test_summarise_bedload():
+    rows = [row("reference", 1.0e-6, 2e-8, 2000, 4000, axis="reference"),
+            row("reference", 1.04e-6, 2e-8, 2200, 4400, axis="reference", shift=0.5),
+            row("fast", 1.05e-6, 3e-8, 300, 900, axis="coupling interval")]
+    ref, fast = ba.summarise_bedload(rows)
+    assert ref.value == pytest.approx(1.02e-6) and ref.value_error == pytest.approx(2e-8 / 2 ** 0.5)
+    assert ref.chi2 == pytest.approx(2.0)
+    assert ref.cpu_per_s == pytest.approx(4200 / 30) and ref.verdict == "reference"
+    assert ref.error == 0.0 and ref.speedup_cpu == pytest.approx(1.0)
+    e, s = ba.relative_error(1.05e-6, 3e-8, 1.02e-6, 2e-8 / 2 ** 0.5)
+    assert fast.error == pytest.approx(e) and fast.error_uncertainty == pytest.approx(s)
+    assert fast.verdict == ba.verdict(e, s) == "unresolved"   # +2.9 % +- 3.3 %
+    assert fast.speedup_cpu == pytest.approx((4200 / 30) / (300 / 15))
+    assert fast.speedup_wall == pytest.approx((8400 / 30) / (900 / 15))
+    table = ba.table_rows([ref, fast])
+    assert [t["runs"] for t in table] == [2, 1] and table[0]["simulated_s"] == 30.0
+
+
+def test_summarise_fixed():
+    def fixed(label, point, a, a_res, cpu, end):
+        r = row(label, a, 0.0, cpu, cpu, end=end)
+        r.update(kind="fixed", point=point, reference_value=a_res)
+        return r
+    rows = [fixed("reference", "1:1", 1.0, 1.5, 4.0, 0.1),
+            fixed("reference", "2:1", 0.8, 1.2, 2.0, 0.1),
+            fixed("coarse", "1:1", 1.1, 1.5, 1.0, 1.0), fixed("coarse", "2:1", 0.76, 1.2, 1.0, 1.0)]
+    ref, coarse = ba.summarise_fixed(rows)
+    assert ref.error == 0.0 and ref.verdict == "reference"
+    assert coarse.error == pytest.approx((0.1 + 0.05) / 2)
+    assert coarse.extra["max_error"] == pytest.approx(0.1)
+    assert coarse.error_resolved == pytest.approx((abs(1.1 / 1.5 - 1) + abs(0.76 / 1.2 - 1)) / 2)
+    assert coarse.cpu_per_s == pytest.approx(1.0)            # 2 s over 2 s simulated
+    assert coarse.speedup_cpu == pytest.approx(30.0)          # 6 s over 0.2 s
+    assert coarse.verdict == "beyond"
+
+
+def test_fastest_within():
+    rows = [row("reference", 1.0e-6, 1e-8, 2000, 2000, axis="reference"),
+            row("a", 1.01e-6, 1e-8, 500, 500), row("b", 1.02e-6, 1e-8, 200, 200),
+            row("c", 1.2e-6, 1e-8, 100, 100)]
+    lines = ba.fastest_within(ba.summarise_bedload(rows))
+    assert lines[0].startswith("bedload: cheapest within 5 % of the reference")
+    assert ": b," in lines[0] and "10.00 x faster (CPU)" in lines[0]
+
+
+def test_allrun_arguments():
+    default = ba.Setting("default", "default", {})
+    assert ba.allrun_arguments(default, 0.0, 15) == ["-np", "1", "-end", "15"]
+    dt = ba.Setting("dt2e-05", "DEM time step", {"dt": 2e-5, "couple": 25})
+    assert ba.allrun_arguments(dt, 0.5, 12.5) == ["-np", "1", "-end", "12.5", "-couple", "25",
+                                                  "-dt", "2e-05", "-shift", "0.5"]
+    # a value equal to Allrun's default is not passed: the run is the case's default run
+    same = ba.Setting("same", "x", {"couple": 50, "mesh": "8x4x17", "model": "A2"})
+    assert ba.allrun_arguments(same, 0.0, 6) == ["-np", "1", "-end", "6"]
+    mesh = ba.Setting("m", "x", {"mesh": "16x8x17", "voidfraction": "centre", "model": "ewy"})
+    assert ba.allrun_arguments(mesh, 0.0, 6)[4:] == ["-mesh", "16x8x17", "-voidfraction",
+                                                     "centre", "-model", "ewy"]
+
+
+def test_cells_per_diameter():
+    assert ba.cells_per_diameter("8x4x17") == (pytest.approx(0.5), pytest.approx(1.0))
+    assert ba.cells_per_diameter("16x8x17") == (pytest.approx(1.0), pytest.approx(1.0))
+    h, z = ba.cells_per_diameter("5x3x6")
+    assert h == pytest.approx(math.sqrt(5 / 16 * 3 / 8)) and z == pytest.approx(6 / 17)
+
+
+def test_settings_labels_are_unique():
+    for settings in (ba.bedload_settings(), ba.fixed_settings()):
+        labels = [s.label for s in settings]
+        assert len(labels) == len(set(labels))
+        assert labels[0] == "reference"
+
+
+def test_ledger_round_trip(tmp_path):
+    """Rows appended to the ledger come back with their numbers (NaN kept) and their keys,
+    which decide what a resumed benchmark skips."""
+    path = tmp_path / "runs.csv"
+    ledger = ba.Ledger(str(path))
+    ledger.add(row("reference", 1.0e-6, math.nan, 20.5, 41.0, axis="reference"))
+    ledger.add(row("fast", 1.1e-6, 3e-8, 2.0, 4.0, shift=0.5))
+    rows = ba.read_ledger(str(path))
+    assert [r["label"] for r in rows] == ["reference", "fast"]
+    assert math.isnan(rows[0]["value_error"]) and rows[1]["value_error"] == pytest.approx(3e-8)
+    assert rows[1]["couple"] == 50 and rows[1]["cpu_s"] == pytest.approx(2.0)
+    assert ba.Ledger(str(path)).keys() == {("bedload", "reference", 0.0, "", 15.0),
+                                           ("bedload", "fast", 0.5, "", 15.0)}
+    assert ba.read_ledger(str(tmp_path / "none.csv")) == []
+
+
+def test_plot_writes_a_png(tmp_path):
+    """Both panels, the reference at error 0 and a setting without an uncertainty."""
+    rows = [row("reference", 1.0e-6, 1e-8, 2000, 2000, axis="reference"),
+            row("a", 1.01e-6, math.nan, 500, 500, axis="coupling interval")]
+    fixed = [dict(r, kind="fixed", point="1:1", reference_value=1.5, value=v)
+             for r, v in zip(rows, (1.0, 1.1))]
+    summaries = ba.summarise_bedload(rows) + ba.summarise_fixed(fixed)
+    out = tmp_path / "pareto.png"
+    ba.plot(str(out), summaries)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_table_order():
+    s = [ba.Summary("fixed", "reference", "reference", []),
+         ba.Summary("bedload", "couple100", "coupling interval", []),
+         ba.Summary("fixed", "cells3", "cells per diameter", []),
+         ba.Summary("bedload", "fast", "combination", []),
+         ba.Summary("bedload", "reference", "reference", []),
+         ba.Summary("bedload", "default", "default", [])]
+    assert [(x.kind, x.label) for x in ba.by_axis(s)] == [
+        ("bedload", "reference"), ("bedload", "default"), ("bedload", "couple100"),
+        ("bedload", "fast"), ("fixed", "reference"), ("fixed", "cells3")]
+
+
+def test_solver_times_leave_out_the_start_up(tmp_path):
+    log = tmp_path / "log.nearbedFoam"
+    log.write_text("Create time\n\nTime = 0.0005\n\nExecutionTime = 2.5 s  ClockTime = 3 s\n\n"
+                   "Time = 0.001\n\nExecutionTime = 2.6 s  ClockTime = 3 s\n\n"
+                   "Time = 0.0015\n\nExecutionTime = 2.75 s  ClockTime = 4 s\n\nEnd\n")
+    cpu, wall = ba.solver_times(str(log))
+    assert cpu == pytest.approx(0.25) and wall == pytest.approx(1.0)
+    log.write_text("Time = 0.0005\n\nExecutionTime = 2.5 s  ClockTime = 3 s\n")
+    with pytest.raises(RuntimeError, match="fewer than two"):
+        ba.solver_times(str(log))
