@@ -52,7 +52,7 @@ def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divid
     """One coupled run of the held sphere at h/D = hd, Re_p = re on nz cells over the depth,
     with dem_steps DEM steps per fluid step and the void-fraction model void_fraction: a dict
     of A, Re_ref (the Re_p of the measured u(h)), the case folder, the simulated time and the
-    solver's ExecutionTime (CPU) and ClockTime [s]."""
+    solver's ExecutionTime (CPU) and ClockTime [s] at the end and after the first step."""
     model, self_induced = VARIANTS[variant]
     h = hd * D
     u_h = re * NU / D
@@ -98,7 +98,8 @@ def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divid
     u_ref = np.interp(h, np.concatenate([[0.0], zc]), np.concatenate([[0.0], profile]))
     return {"A": fx / (3 * math.pi * RHO_F * NU * D * u_ref), "Re_ref": u_ref * D / NU,
             "case": case, "end_s": end, "execution_s": float(clock[-1][0]),
-            "clock_s": float(clock[-1][1])}
+            "clock_s": float(clock[-1][1]), "execution_first_s": float(clock[0][0]),
+            "clock_first_s": float(clock[0][1])}
 
 
 def main():

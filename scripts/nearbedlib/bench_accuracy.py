@@ -150,13 +150,16 @@ def relative_error(value, error, ref, ref_error):
 def combine(values, errors):
     """Inverse-variance mean of independent estimates with their standard errors: (mean,
     error, chi2 per degree of freedom or NaN for one estimate). One estimate without an error
-    is returned as it is; several, any without an error: the plain mean, error NaN."""
+    is returned as it is, error NaN; several, any without an error: the plain mean and the
+    standard error of their scatter (independent runs: a cruder error, n - 1 degrees of
+    freedom), chi2 NaN."""
     v = np.asarray(values, dtype=float)
     e = np.asarray(errors, dtype=float)
     if len(v) == 0:
         raise ValueError("no estimates to combine")
     if not np.all(np.isfinite(e) & (e > 0)):
-        return float(v.mean()), math.nan, math.nan
+        scatter = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else math.nan
+        return float(v.mean()), scatter, math.nan
     w = 1.0 / e ** 2
     mean = float(np.sum(w * v) / np.sum(w))
     chi2 = float(np.sum(w * (v - mean) ** 2) / (len(v) - 1)) if len(v) > 1 else math.nan
@@ -344,10 +347,8 @@ def run_fixed(root, setting, point, resolved):
     o = setting.options
     folder = os.path.join(root, setting.label, f"h{hd:g}_Re{re_p:g}")
     shutil.rmtree(folder, ignore_errors=True)       # a case left there would be resumed
-    t0 = time.time()
     r = sfp.fixed_particle(folder, hd, re_p, o["nz"], o["model"], dem_steps=o["couple"],
                            void_fraction=o["voidfraction"])
-    wall = time.time() - t0     # ClockTime counts whole seconds
     cell = 10.0 / o["nz"]
     return dict(kind="fixed", label=setting.label, axis=setting.axis, shift=0.0,
                 point=f"{hd:g}:{re_p:g}", couple=o["couple"], dt=math.nan,
@@ -355,7 +356,9 @@ def run_fixed(root, setting, point, resolved):
                 voidfraction=o["voidfraction"], model=o["model"], end_s=r["end_s"],
                 value=r["A"], value_error=0.0, steady_from_s=math.nan,
                 reference_value=resolved.get((hd, re_p), math.nan),
-                cpu_s=r["execution_s"], wall_s=wall,
+                # over the time steps, as for the bedload case (solver_times)
+                cpu_s=r["execution_s"] - r["execution_first_s"],
+                wall_s=r["clock_s"] - r["clock_first_s"],
                 case=os.path.relpath(r["case"], os.path.dirname(root)))
 
 
@@ -540,6 +543,12 @@ def fastest_within(summaries, tolerance=TOLERANCE):
                            f"reference")
             continue
         best = min(ok, key=lambda s: s.cpu_per_s)
+        ref = next((s for s in summaries if s.kind == kind and s.verdict == "reference"), None)
+        if ref is not None and ref.cpu_per_s <= best.cpu_per_s:
+            out.append(f"{kind}: no setting within {100 * tolerance:g} % of the reference is "
+                       f"cheaper than the reference (the cheapest: {best.label}, "
+                       f"{best.speedup_cpu:.2f} x its speed, CPU)")
+            continue
         out.append(f"{kind}: cheapest within {100 * tolerance:g} % of the reference "
                    f"({COVERAGE:g} standard errors): {best.label}, error {_pct(best.error)} +- "
                    f"{100 * best.error_uncertainty:.1f} %, {best.speedup_cpu:.2f} x faster (CPU), "
@@ -587,7 +596,7 @@ def plot(path, summaries, time_kind="cpu"):
             # open: against the resolved drag (the truth the finest settings miss)
             res = np.array([max(s.error_resolved, floor) for s in ss])
             ax.plot(cost, res, "o", mfc="none", color="0.3", ms=6,
-                    label="mean |A / A_resolved - 1| (open)")
+                    label="against the resolved drag")
             fr = pareto_front(cost, res)
             ax.plot(cost[fr], res[fr], ":", color="0.3", lw=1, label="Pareto front, resolved")
         if any(s.label == "reference" for s in ss):
@@ -600,8 +609,8 @@ def plot(path, summaries, time_kind="cpu"):
         unit = "CPU" if time_kind == "cpu" else "wall"
         ax.set_xlabel(f"solver {unit} time per simulated second [s]")
         ax.set_ylabel("|q / q_ref - 1| (error bars: 1 standard error)" if kind == "bedload"
-                      else "mean |A / A_ref - 1| over the points (filled: against the "
-                           "finest settings)")
+                      else "mean |A / A_ref - 1| over the points\n(filled: against the "
+                           "finest settings; open: the resolved drag)")
         ax.set_title("bedload case: transport rate" if kind == "bedload"
                      else "fixed sphere near the bed: drag", fontsize=9)
         ax.legend(fontsize=7)

@@ -50,8 +50,12 @@ def test_combine_inverse_variance():
 def test_combine_one_or_without_errors():
     assert ba.combine([2.5], [0.1])[:2] == (2.5, pytest.approx(0.1))
     assert math.isnan(ba.combine([2.5], [0.1])[2])
+    # without blocking errors, the scatter of independent runs: std / sqrt(n)
     mean, err, chi2 = ba.combine([1.0, 2.0], [0.1, math.nan])
-    assert mean == 1.5 and math.isnan(err) and math.isnan(chi2)
+    assert mean == 1.5 and err == pytest.approx(0.5) and math.isnan(chi2)
+    mean, err, _ = ba.combine([1.0, 2.0, 4.0], [math.nan] * 3)
+    assert err == pytest.approx(math.sqrt(7 / 3) / math.sqrt(3))
+    assert math.isnan(ba.combine([2.5], [math.nan])[1])
     with pytest.raises(ValueError):
         ba.combine([], [])
 
@@ -208,3 +212,10 @@ def test_solver_times_leave_out_the_start_up(tmp_path):
     log.write_text("Time = 0.0005\n\nExecutionTime = 2.5 s  ClockTime = 3 s\n")
     with pytest.raises(RuntimeError, match="fewer than two"):
         ba.solver_times(str(log))
+
+
+def test_fastest_within_not_slower_than_the_reference():
+    rows = [row("reference", 1.0e-6, 1e-8, 1000, 1000, axis="reference"),
+            row("a", 1.01e-6, 1e-8, 1100, 1100)]
+    (line,) = ba.fastest_within(ba.summarise_bedload(rows))
+    assert "no setting within 5 % of the reference is cheaper than the reference" in line
