@@ -537,6 +537,10 @@ def fastest_within(summaries, tolerance=TOLERANCE):
     out = []
     for kind in ("bedload", "fixed"):
         ok = [s for s in summaries if s.kind == kind and s.verdict == "within"]
+        if any(s.kind == kind for s in summaries) and not any(
+                s.kind == kind and s.verdict == "reference" for s in summaries):
+            out.append(f"{kind}: no reference run yet: no errors (run the setting 'reference')")
+            continue
         if not ok:
             if any(s.kind == kind for s in summaries):
                 out.append(f"{kind}: no setting is resolved within {100 * tolerance:g} % of the "
@@ -577,6 +581,11 @@ def plot(path, summaries, time_kind="cpu"):
     floor = 1e-4            # |error| shown on a log axis: the reference (0) and smaller at this
     for ax, kind in zip(axes[0], kinds):
         ss = [s for s in summaries if s.kind == kind and math.isfinite(s.error)]
+        if not ss:          # no reference in the ledger yet: costs in the table only
+            ax.text(0.5, 0.5, f"{kind}: no errors yet (the reference has not been run)",
+                    ha="center", va="center", transform=ax.transAxes)
+            ax.set_axis_off()
+            continue
         cost = np.array([s.cpu_per_s if time_kind == "cpu" else s.wall_per_s for s in ss])
         err = np.array([max(abs(s.error), floor) for s in ss])
         sig = np.array([s.error_uncertainty if math.isfinite(s.error_uncertainty) else 0.0

@@ -219,3 +219,18 @@ def test_fastest_within_not_slower_than_the_reference():
             row("a", 1.01e-6, 1e-8, 1100, 1100)]
     (line,) = ba.fastest_within(ba.summarise_bedload(rows))
     assert "no setting within 5 % of the reference is cheaper than the reference" in line
+
+
+def test_plot_without_a_reference(tmp_path):
+    """Runs of some settings before the reference's: the table has no errors, the plot says so
+    instead of failing on an empty log axis."""
+    summaries = ba.summarise_bedload([row("default", 1.0e-6, 1e-8, 20, 20, axis="default")])
+    assert math.isnan(summaries[0].error)
+    out = tmp_path / "pareto.png"
+    ba.plot(str(out), summaries)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_fastest_within_without_a_reference():
+    (line,) = ba.fastest_within(ba.summarise_bedload([row("default", 1e-6, 1e-8, 20, 20)]))
+    assert line.startswith("bedload: no reference run yet")
