@@ -9,7 +9,8 @@ Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd
 end_s (simulated time), steady (1: the record passed the steady-state and block-averaging tests
 of `nearbed transport`; 0: it did not, q is then the mean after steady_from_s without an error
 bar), h_mobile_D (mobile-layer thickness in diameters), q_uncertainty_min (where the blocking
-found no plateau: the largest blocked error with 8 blocks, a lower bound of the error of q).
+found no plateau: the largest blocked error with 8 blocks, a lower bound of the error of q),
+couple (DEM steps per fluid step).
 
     /usr/bin/python3 scripts/sweep_bedload.py                  # the sweep of docs/validation.md
     /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2  # two points at a time, one rank each
@@ -33,9 +34,15 @@ from nearbedlib import environment
 CASE = environment.CASES / "bedload"
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
-           "end_s", "steady", "h_mobile_D", "q_uncertainty_min"]
+           "end_s", "steady", "h_mobile_D", "q_uncertainty_min", "couple"]
+CASE_COUPLE = 50        # the case's DEM steps per fluid step (cases/bedload/Allrun)
 TEXT_COLUMNS = ("model", "bottom", "flow")
 BEDS = {"rough": "bed/small", "smooth": "bed/smooth"}
+# DEM steps per fluid step (Allrun -couple) where the case's 50 is too many for the law: ewy's
+# hindered drag in the packed bed (A up to about 14 at eps 0.45) makes the relaxation number
+# dt_f / tau of 50 steps about 5, and the fluid velocity held over the step then drives the bed
+# back and forth (q oscillating by +-5e-6 m^2/s at Theta 0.05); 5 steps keep it at 0.5.
+COUPLE = {"ewy": 5}
 FLOWS = {"open": "0", "duct": "1"}
 
 
@@ -67,9 +74,10 @@ def run_point(root, model, bottom, flow, theta, end, nprocs):
     env = environment.run_environment(openfoam=True)
     env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
     start = time.time()
+    couple = ["-couple", str(COUPLE[model])] if model in COUPLE else []
     out = subprocess.run([os.path.join(case, "Allrun"), "-theta", repr(theta), "-model", model,
                           "-bed", BEDS[bottom], "-top", FLOWS[flow], "-end", repr(end),
-                          "-np", str(nprocs)], env=env, stdout=subprocess.PIPE,
+                          "-np", str(nprocs)] + couple, env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True, errors="replace")
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")
@@ -119,7 +127,8 @@ def summary_row(summary, model, bottom, flow, theta, end, wall, case=None):
                 Ga=pick(s, "Ga"), Re_p=pick(s, "Re_p"), Re_bulk=pick(s, "Re_bulk", "Re_b"),
                 steady_from_s=start, q_uncertainty=error, wall_s=round(wall, 1),
                 end_s=end, steady=int(bool(s.get("steady", False))),
-                h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound)
+                h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound,
+                couple=COUPLE.get(model, CASE_COUPLE))
 
 
 def read_rows(path):
@@ -131,6 +140,29 @@ def read_rows(path):
                 v = r.get(k)
                 r[k] = float(v) if v not in (None, "", "nan") else math.nan
     return rows
+
+
+def threshold_fit(theta, q_nu, sigma):
+    """Least-squares fit of Ouriemi et al.'s form q_nu = a Theta (Theta^2 - Theta_c^2) to the
+    moving points (errors sigma): Theta_c on a fine grid, a linear for each; the error of
+    Theta_c where chi^2 rises by one (times the reduced chi^2 when that is above one).
+    Returns (a, Theta_c, its error, chi^2 per degree of freedom)."""
+    import numpy as np
+    theta, q_nu, w = (np.asarray(v, float) for v in (theta, q_nu, 1 / np.asarray(sigma, float)))
+    grid = np.linspace(0.0, 0.999 * theta.min(), 2000)
+    chi2, amp = [], []
+    for c in grid:
+        shape = theta * (theta ** 2 - c ** 2)
+        a = np.sum(w ** 2 * shape * q_nu) / np.sum(w ** 2 * shape ** 2)
+        chi2.append(np.sum((w * (q_nu - a * shape)) ** 2))
+        amp.append(a)
+    chi2 = np.array(chi2)
+    k = int(np.argmin(chi2))
+    dof = max(len(theta) - 2, 1)
+    scale = max(chi2[k] / dof, 1.0)
+    inside = grid[chi2 <= chi2[k] + scale]
+    error = 0.5 * (inside.max() - inside.min())
+    return amp[k], grid[k], error, chi2[k] / dof
 
 
 def report(path, plot):
@@ -154,7 +186,7 @@ def report(path, plot):
         elif r.get("steady") == 0 or math.isnan(rel):
             phi = f"{r['Phi']:.3g} (not steady)"
         else:
-            phi = f"{r['Phi']:.3g} +- {100 * rel:.0f} %"
+            phi = f"{r['Phi']:.3g} +- {100 * rel:.2g} %"
         steady = "-" if math.isnan(r["steady_from_s"]) else f"{r['steady_from_s']:.1f}"
         # at rest the mobile layer is that of the grains' noise, not of any transport
         mobile = ("-" if math.isnan(r["h_mobile_D"]) or r["Phi"] < 1e-9
@@ -164,6 +196,22 @@ def report(path, plot):
               f"{r['Theta_cfd']:.3f} | {phi} | {r['q_nu']:.3g} | "
               f"{ratio(bedload_laws.cubic2014)} | {ratio(bedload_laws.ouriemi2009)} | {mobile} | "
               f"{steady} | {end} |")
+    print("\nThreshold: Ouriemi et al.'s form q_nu = a Theta (Theta^2 - Theta_c^2) fitted to the "
+          "moving points (Phi > 1e-6) of each series with three or more; error of q: its blocked "
+          "error, else the lower bound, else 5 %")
+    series = {}
+    for r in rows:
+        if r["Phi"] > 1e-6:
+            series.setdefault((r["model"], r["bottom"], r["flow"]), []).append(r)
+    for (model, bottom, flow), rs in sorted(series.items()):
+        if len(rs) < 3:
+            continue
+        sigma = [next(v for v in (r["q_uncertainty"], r["q_uncertainty_min"], 0.05 * abs(r["q"]))
+                      if not math.isnan(v)) * r["q_nu"] / r["q"] for r in rs]
+        a, c, dc, chi2 = threshold_fit([r["Theta"] for r in rs], [r["q_nu"] for r in rs], sigma)
+        print(f"  {model}, {bottom}, {flow}: Theta_c = {c:.3f} +- {dc:.3f}, a = {a:.2f} "
+              f"(Ouriemi et al.: {1 / (6 * 0.43 ** 2 * 0.55):.2f}), chi^2/dof = {chi2:.1f}, "
+              f"{len(rs)} points")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

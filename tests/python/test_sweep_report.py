@@ -93,3 +93,15 @@ def test_a_record_without_plateau_gets_a_lower_bound_of_its_error(tmp_path, caps
     write(path, [row])
     sweep.report(str(path), str(tmp_path / "sweep.png"))
     assert "(no plateau)" in capsys.readouterr().out
+
+
+def test_threshold_fit_recovers_the_form_it_fits():
+    """Points of q_nu = 2 Theta (Theta^2 - 0.12^2) with 3 % noise: Theta_c within its error
+    (the bedload laws' threshold form, Ouriemi et al. 2009); exact data: exact constants."""
+    theta = np.array([0.15, 0.2, 0.3, 0.5])
+    exact = 2.0 * theta * (theta ** 2 - 0.12 ** 2)
+    a, c, dc, chi2 = sweep.threshold_fit(theta, exact, 0.03 * exact)
+    assert c == pytest.approx(0.12, abs=1e-3) and a == pytest.approx(2.0, rel=1e-2)
+    noisy = exact * (1 + 0.03 * np.random.default_rng(5).normal(size=theta.size))
+    a, c, dc, chi2 = sweep.threshold_fit(theta, noisy, 0.03 * noisy)
+    assert abs(c - 0.12) < 2 * dc and 0 < dc < 0.03
