@@ -14,6 +14,7 @@ import numpy as np
 
 from . import (bed, bedload_case, channel, environment, foam_case, profiles, resolved_cli,
                validate)
+from . import bench_stability
 
 
 def absolute_path(path):
@@ -312,6 +313,9 @@ def main(argv):
     env.set_defaults(func=cmd_env)
     resolved_cli.add_subcommands(sub)
     validate.add_subcommands(sub)
+    bench = sub.add_parser("bench", help="benchmarks (docs/benchmarks.md)")
+    benches = bench.add_subparsers(dest="bench_command", required=True)
+    bench_stability.add_subcommand(benches)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
