@@ -113,7 +113,7 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   drag_local_[0] = drag_local_[1] = drag_local_[2] = 0.0;
   frozen_clips_[0] = frozen_clips_[1] = 0.0;
   for (int k = 0; k <= CLIPS_VOIDFRACTION; ++k) sums_[k] = 0.0;
-  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0, -1};
+  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
   bed_settings_.z0 = 0.0;
   bed_settings_.bin_xy = 0.0;
   bed_settings_.slab_dz = 0.0;
@@ -651,7 +651,7 @@ void FixNearbedDrag::post_force(int)
 void FixNearbedDrag::begin_run()
 {
   clips_height_ = clips_voidfraction_ = 0.0;
-  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0, -1};
+  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
 }
 
 //- Collective: the velocity bound of the run, the stability with the A just evaluated, the size
@@ -689,7 +689,7 @@ void FixNearbedDrag::post_run()
 
   // recorded at the steps that re-evaluate the drag under a limit: scheme explicit
   const Stiffest worst = stiffest_global(stiffest_run_);
-  if (worst.dt_over_tau > law::stability_limits(scheme_).oscillating)
+  if (worst.ratio > law::stability_limits(scheme_).oscillating)
     warn_oscillating(worst, "during the run");
 }
 
@@ -882,9 +882,11 @@ void FixNearbedDrag::apply_drag(Pass pass)
   const double gravity[3] = {gravity_[0], gravity_[1], gravity_[2]};
   const double displaced_coeff = rho_f_ * M_PI / 6.0;
   const double *const *fpg = (fluid_ == FluidSource::Coupled) ? fix_fpg_->array_atom : NULL;
-  // dt/tau > L  <=>  (3 pi mu D A) dt / L > m: no division per particle. One flag, for the
-  // lower limit; stop_or_record_stiff() tells an unstable step from an oscillating one.
-  const double dt_oscillating = dt / law::stability_limits(scheme_).oscillating;
+  // (1 + s) dt/tau > L is possible only if (1 + kSlopeMax) (3 pi mu D A) dt / L > m: no division
+  // and no s per particle here. One flag, for the lower limit; stop_or_record_stiff() computes
+  // the s and tells an unstable step from an oscillating one.
+  const double dt_oscillating =
+      dt * (1.0 + law::kSlopeMax) / law::stability_limits(scheme_).oscillating;
   // exponential: over the interval of the kicks that use this force, a step's two half kicks
   // or a setup's one (nearbed_drag_scheme.h)
   const bool relax = scheme_ == law::Scheme::Exponential;
@@ -1098,15 +1100,37 @@ double FixNearbedDrag::dt_over_tau(int i) const
 
 long FixNearbedDrag::steps_held() const { return law::steps_held(scheme_, update->nsteps); }
 
-//- The particle with the largest steps dt / tau on this rank.
+/* ----------------------------------------------------------------------
+   s = d ln A / d ln Re of particle i at the Re_p, h/D and eps of its last evaluation (central
+   difference; 0 at Re_p = 0): a Re-dependent A moves the explicit limits to (1 + s) dt/tau
+------------------------------------------------------------------------- */
+
+double FixNearbedDrag::law_slope(int i) const
+{
+  const double re = state_[i][RE];
+  if (!(re > 0.0)) return 0.0;
+  const double eps = (fluid_ == FluidSource::Coupled) ? fix_voidfraction_->vector_atom[i]
+                                                      : eps_uniform_;
+  const double rel = 1e-3;
+  const double hd = state_[i][HD];
+  const double lo = law::correction(model_, hd, re * (1.0 - rel), eps, params_);
+  const double hi = law::correction(model_, hd, re * (1.0 + rel), eps, params_);
+  return std::log(hi / lo) / std::log((1.0 + rel) / (1.0 - rel));
+}
+
+//- The particle with the largest (1 + s) steps dt / tau on this rank; s only where it can matter.
 FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_local(long steps) const
 {
-  Stiffest s = {0.0, 0.0, 0.0, 0, -1};
+  Stiffest s = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
   const double interval = update->dt * steps;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double r = dt_over_tau(i) * steps;
-    if (r > s.dt_over_tau) s = Stiffest{r, interval / r, state_[i][ACORR], atom->tag[i], i};
+    if (!(law::stability_ratio(r, law::kSlopeMax) > s.ratio)) continue;
+    const double slope = law::stability_ratio(1.0, law_slope(i)) - 1.0;
+    const double ratio = law::stability_ratio(r, slope);
+    if (ratio > s.ratio)
+      s = Stiffest{r, interval / r, state_[i][ACORR], slope, state_[i][RE], ratio, atom->tag[i], i};
   }
   return s;
 }
@@ -1114,11 +1138,20 @@ FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_local(long steps) const
 //- The stiffest particle over all ranks (collective): MAXLOC, then its owner broadcasts it.
 FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_global(const Stiffest &local)
 {
-  struct { double value; int rank; } mine = {local.dt_over_tau, comm->me}, top;
+  struct { double value; int rank; } mine = {local.ratio, comm->me}, top;
   MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  double buf[4] = {local.dt_over_tau, local.tau, local.a, static_cast<double>(local.tag)};
-  MPI_Bcast(buf, 4, MPI_DOUBLE, top.rank, world);
-  return Stiffest{buf[0], buf[1], buf[2], static_cast<tagint>(buf[3]), -1};
+  double buf[7] = {local.dt_over_tau, local.tau, local.a, local.slope, local.re, local.ratio,
+                   static_cast<double>(local.tag)};
+  MPI_Bcast(buf, 7, MPI_DOUBLE, top.rank, world);
+  return Stiffest{buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], static_cast<tagint>(buf[6]), -1};
+}
+
+//- "dt/tau = r" (held "N dt/tau"), and with s > 0 what s makes of it.
+std::string FixNearbedDrag::ratio_text(const Stiffest &s, const char *held) const
+{
+  if (!(s.slope > 0.0)) return format("%s = %g", held, s.dt_over_tau);
+  return format("%s = %g and, with s = d ln A/d ln Re = %g at Re_p = %g, (1 + s) %s = %g", held,
+                s.dt_over_tau, s.slope, s.re, held, s.ratio);
 }
 
 //- A step with dt/tau beyond the oscillation limit: stop if the stiffest particle is unstable,
@@ -1127,17 +1160,18 @@ void FixNearbedDrag::stop_or_record_stiff()
 {
   const Stiffest s = stiffest_local(1);
   const law::StabilityLimits limits = law::stability_limits(scheme_);
-  if (law::classify(s.dt_over_tau, limits) != law::Stability::Unstable) {
-    if (s.dt_over_tau > stiffest_run_.dt_over_tau) stiffest_run_ = s;
+  if (law::classify(s.ratio, limits) != law::Stability::Unstable) {
+    if (s.ratio > stiffest_run_.ratio) stiffest_run_ = s;
     return;
   }
   const double none[3] = {NAN, NAN, NAN};
   const double *v = (s.index >= 0) ? atom->v[s.index] : none;
   stop_one(format("the explicit drag is unstable at step " BIGINT_FORMAT ": atom " TAGINT_FORMAT
-                  " has tau = m/(3 pi mu D A) = %g (A = %g), dt = %g gives dt/tau = %g, not below "
-                  "the limit %g of the scheme; velocity (%g, %g, %g); a stable time step is below "
-                  "%g", update->ntimestep, s.tag, s.tau, s.a, update->dt, s.dt_over_tau,
-                  limits.unstable, v[0], v[1], v[2], limits.unstable * s.tau));
+                  " has tau = m/(3 pi mu D A) = %g (A = %g), dt = %g gives %s, not below the "
+                  "limit %g of the scheme; velocity (%g, %g, %g); a stable time step is below %g",
+                  update->ntimestep, s.tag, s.tau, s.a, update->dt,
+                  ratio_text(s, "dt/tau").c_str(), limits.unstable, v[0], v[1], v[2],
+                  limits.unstable * s.tau / (1.0 + s.slope)));
 }
 
 void FixNearbedDrag::check_stability_at_run_start()
@@ -1145,21 +1179,22 @@ void FixNearbedDrag::check_stability_at_run_start()
   const long steps = steps_held();
   const Stiffest s = stiffest_global(stiffest_local(steps));
   const law::StabilityLimits limits = law::stability_limits(scheme_);
-  switch (law::classify(s.dt_over_tau, limits)) {
+  // the interval the limit allows: limit tau/(1 + s)
+  const double stable = limits.unstable * s.tau / (1.0 + s.slope);
+  switch (law::classify(s.ratio, limits)) {
     case law::Stability::Unstable: {
       std::string msg;
       if (scheme_ == law::Scheme::Frozen)
         msg = format("the frozen drag is unstable: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D "
                      "A) = %g (A = %g), the run of N = %ld steps of dt = %g holds it for N dt = "
-                     "%g: N dt/tau = %g, not below the limit %g of the scheme; a stable run is "
-                     "shorter than %g", s.tag, s.tau, s.a, steps, update->dt, steps * update->dt,
-                     s.dt_over_tau, limits.unstable, limits.unstable * s.tau);
+                     "%g: %s, not below the limit %g of the scheme; a stable run is shorter than "
+                     "%g", s.tag, s.tau, s.a, steps, update->dt, steps * update->dt,
+                     ratio_text(s, "N dt/tau").c_str(), limits.unstable, stable);
       else
         msg = format("the %s drag is unstable: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D A) "
-                     "= %g (A = %g), dt = %g gives dt/tau = %g, not below the limit %g of the "
-                     "scheme; a stable time step is below %g", law::scheme_name(scheme_), s.tag,
-                     s.tau, s.a, update->dt, s.dt_over_tau, limits.unstable,
-                     limits.unstable * s.tau);
+                     "= %g (A = %g), dt = %g gives %s, not below the limit %g of the scheme; a "
+                     "stable time step is below %g", law::scheme_name(scheme_), s.tag, s.tau, s.a,
+                     update->dt, ratio_text(s, "dt/tau").c_str(), limits.unstable, stable);
       error->fix_error(FLERR, this, msg.c_str());
       break;
     }
@@ -1176,19 +1211,23 @@ void FixNearbedDrag::warn_oscillating(const Stiffest &s, const char *when)
   if (interval == warned_interval_) return;
   warned_interval_ = interval;
   const law::StabilityLimits limits = law::stability_limits(scheme_);
+  const double monotone = limits.oscillating * s.tau / (1.0 + s.slope);
+  const char *factor = (s.slope > 0.0) ? "(1 + s) " : "";
   if (scheme_ == law::Scheme::Frozen)
     warn(format("the frozen drag oscillates %s: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D A) "
-                "= %g (A = %g), the run of N = %ld steps of dt = %g holds it for N dt = %g: N "
-                "dt/tau = %g, above the limit %g: its velocity relative to the fluid changes sign "
-                "every run (unstable from N dt/tau = %g); a monotone run is shorter than %g",
-                when, s.tag, s.tau, s.a, steps, update->dt, interval, s.dt_over_tau,
-                limits.oscillating, limits.unstable, limits.oscillating * s.tau));
+                "= %g (A = %g), the run of N = %ld steps of dt = %g holds it for N dt = %g: %s, "
+                "above the limit %g: its velocity relative to the fluid changes sign every run "
+                "(unstable from %sN dt/tau = %g); a monotone run is shorter than %g",
+                when, s.tag, s.tau, s.a, steps, update->dt, interval,
+                ratio_text(s, "N dt/tau").c_str(), limits.oscillating, factor, limits.unstable,
+                monotone));
   else
     warn(format("the explicit drag oscillates %s: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D "
-                "A) = %g (A = %g), dt = %g gives dt/tau = %g, above the limit %g: its velocity "
-                "relative to the fluid changes sign every step (unstable from dt/tau = %g); a "
-                "monotone time step is below %g", when, s.tag, s.tau, s.a, update->dt,
-                s.dt_over_tau, limits.oscillating, limits.unstable, limits.oscillating * s.tau));
+                "A) = %g (A = %g), dt = %g gives %s, above the limit %g: its velocity relative to "
+                "the fluid changes sign every step (unstable from %sdt/tau = %g); a monotone time "
+                "step is below %g", when, s.tag, s.tau, s.a, update->dt,
+                ratio_text(s, "dt/tau").c_str(), limits.oscillating, factor, limits.unstable,
+                monotone));
 }
 
 /* ----------------------------------------------------------------------
@@ -1257,7 +1296,12 @@ double FixNearbedDrag::compute_vector(int n)
   }
   if (n == DT_OVER_TAU_MAX) {
     if (dt_over_tau_step_ != update->ntimestep) {
-      const double local = stiffest_local(1).dt_over_tau;
+      double local = 0.0;
+      for (int i = 0; i < atom->nlocal; ++i)
+        if (atom->mask[i] & groupbit) {
+          const double r = dt_over_tau(i);
+          if (r > local) local = r;
+        }
       MPI_Allreduce(&local, &dt_over_tau_max_, 1, MPI_DOUBLE, MPI_MAX, world);
       dt_over_tau_step_ = update->ntimestep;
     }

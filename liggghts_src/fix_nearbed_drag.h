@@ -111,10 +111,12 @@ class FixNearbedDrag : public Fix {
     int clips_height, clips_voidfraction;
   };
 
-  //- The particle with the largest ratio of the interval its drag is held (dt, or the run's
-  //  length with scheme frozen) to tau: its local index (-1 when not known here), its tag.
+  //- The particle with the largest stability ratio (1 + s) T/tau, T the interval its drag is
+  //  held (dt, or the run's length with scheme frozen), s = d ln A/d ln Re at its Re_p
+  //  (nearbed_drag_scheme.h): T/tau, tau, A, s (clipped as in the ratio), Re_p, the ratio, its
+  //  tag and local index (-1 when not known here).
   struct Stiffest {
-    double dt_over_tau, tau, a;
+    double dt_over_tau, tau, a, slope, re, ratio;
     tagint tag;
     int index;
   };
@@ -201,12 +203,14 @@ class FixNearbedDrag : public Fix {
   void reject_bad_particle(int first, int last, Pass pass);
   void stop_non_finite(int n);
   double dt_over_tau(int i) const;
+  double law_slope(int i) const;
   long steps_held() const;
   Stiffest stiffest_local(long steps) const;
   Stiffest stiffest_global(const Stiffest &local);
   void stop_or_record_stiff();
   void check_stability_at_run_start();
   void warn_oscillating(const Stiffest &s, const char *when);
+  std::string ratio_text(const Stiffest &s, const char *held) const;
   void update_velocity_bound();
   std::string velocity_bound_text() const;
   void report_clips();

@@ -45,8 +45,13 @@
      is marginal as h -> infinity. Above h = ln((1 + s)/s) it approaches the terminal velocity
      alternately from above and below. Without other forces w -> exp(-h) w keeps its sign.
 
-   The limits live here, named once: the fix checks steps_held(scheme, N) dt / tau against
-   stability_limits(scheme).
+   The limits live here, named once: the fix checks (1 + s) steps_held(scheme, N) dt / tau
+   against stability_limits(scheme), s = d ln A / d ln Re at the particle's Re_p taken in
+   [0, kSlopeMax] (stability_ratio()). The stability map of `nearbed bench stability`
+   (docs/benchmarks.md) measured the explicit and frozen onsets there: with standard at
+   Re_p = 100 (s = 0.50) the velocity oscillates from dt/tau = 0.92 ((1 + s) dt/tau = 1.37) and
+   is left in a 2-cycle that does not decay at dt/tau = 1.38 ((1 + s) dt/tau = 2.06), where
+   dt/tau alone is below both limits.
 ---------------------------------------------------------------------- */
 
 #ifndef NEARBED_DRAG_SCHEME_H
@@ -146,6 +151,19 @@ inline double relaxed_fraction(double h)
 inline double exponential_drag(double explicit_drag, double other_force, double phi)
 {
   return phi * (explicit_drag + other_force) - other_force;
+}
+
+//- Upper bound of s = d ln A / d ln Re in the checks: C_D = 24 A/Re does not grow with Re for the
+//  laws of nearbed_drag_law.h (s = 1 in the Newton regime). It lets the fix flag a step from
+//  dt/tau alone, (1 + kSlopeMax) dt/tau > limit, and compute s only then.
+constexpr double kSlopeMax = 1.0;
+
+//- The ratio the limits apply to: (1 + s) times (interval held)/tau, s clipped to
+//  [0, kSlopeMax] (a law whose A falls with Re is checked as a constant one; a NaN s as s = 0).
+inline double stability_ratio(double ratio, double s)
+{
+  const double clipped = s > 0.0 ? (s < kSlopeMax ? s : kSlopeMax) : 0.0;
+  return (1.0 + clipped) * ratio;
 }
 
 enum class Stability { Monotone, Oscillating, Unstable };

@@ -176,3 +176,47 @@ print "ratio ${{r}}"
     out = lc.run(script, tmp_path)
     ratio = float(re.search(r"^ratio (\S+)", out.stdout, re.M).group(1))
     assert abs(ratio - 0.3) < 1e-12        # the smaller sphere: tau = tau_p; the larger 4 tau_p
+
+
+def slope_of(law, re, rel=1e-3):
+    """s = d ln A / d ln Re (central difference)."""
+    return math.log(law(re * (1 + rel)) / law(re * (1 - rel))) / math.log((1 + rel) / (1 - rel))
+
+
+@pytest.mark.parametrize("ratio", [0.8, 1.5])
+def test_re_dependent_law_is_checked_with_one_plus_s(tmp_path, ratio):
+    """A law whose A grows with Re moves the explicit limits from dt/tau to (1 + s) dt/tau,
+    s = d ln A/d ln Re (nearbed_drag_scheme.h; the stability map, docs/benchmarks.md). A sphere
+    at Re_p = 100 in the standard law (s = 0.496): dt/tau = 0.8 is monotone for a constant A but
+    (1 + s) dt/tau = 1.2 oscillates (the warning); dt/tau = 1.5 gives 2.24, beyond the limit 2
+    (the error before anything is output, and the stable step 2 tau/(1 + s))."""
+    u = 100 * NU / D
+    a = cheng_g(100.0)
+    s = slope_of(cheng_g, 100.0)
+    tau = TAU_P / a
+    script = one_particle(f"model standard rho_f {RHO_F} nu {NU} fluid uniform {u!r} 0 0",
+                          ratio * tau, run="run 1", velocity="0 0 0")
+    out = lc.run(script, tmp_path, check=False)
+    text = (r"atom 1 has tau = m/\(3 pi mu D A\) = (\S+) \(A = (\S+)\), dt = (\S+) gives dt/tau = "
+            r"(\S+) and, with s = d ln A/d ln Re = (\S+) at Re_p = (\S+), \(1 \+ s\) dt/tau = "
+            r"(\S+), ")
+    if ratio < 1:
+        assert out.returncode == 0, out.stdout[-1500:]
+        got = numbers_of(r"WARNING: fix nearbed/drag \(id drag\): the explicit drag oscillates at "
+                         r"the run's start: " + text + r"above the limit 1: its velocity relative "
+                         r"to the fluid changes sign every step \(unstable from \(1 \+ s\) dt/tau "
+                         r"= 2\); a monotone time step is below (\S+)", out.stdout)
+        stable = tau / (1 + s)
+    else:
+        assert out.returncode != 0
+        got = numbers_of(r"ERROR: Fix nearbed/drag \(id drag\): the explicit drag is unstable: "
+                         + text + r"not below the limit 2 of the scheme; a stable time step is "
+                         r"below (\S+)", out.stdout)
+        stable = 2 * tau / (1 + s)
+        assert lc.read_dump(tmp_path / "dump.s") == []
+    t, a_out, dt, r, s_out, re_out, r_eff, step = got
+    assert abs(a_out - a) < 1e-5 * a and abs(t - tau) < 1e-5 * tau
+    assert abs(r - ratio) < 1e-5 and abs(re_out - 100) < 1e-4
+    assert abs(s_out - s) < 1e-4 and 0.49 < s < 0.50
+    assert abs(r_eff - (1 + s) * ratio) < 1e-4
+    assert abs(step - stable) < 1e-5 * stable
