@@ -38,7 +38,7 @@
      For a Re-dependent A these use the secant rate c(U_r). Linearised about the terminal
      velocity, with s = d ln A / d ln Re, the deviation from it is multiplied per update by
          explicit, frozen: 1 - (1 + s) h,    exponential: (1 + s) exp(-h) - s,
-     so the explicit limits are a guide near their value, and the exponential update is stable
+     so the explicit limits apply to (1 + s) h, and the exponential update is stable
      at any h for s < 1, i.e. wherever C_D = 24 A/Re falls with Re (s = 1 + d ln C_D/d ln Re):
      for the laws of nearbed_drag_law.h s grows with Re and stays below 0.98 up to Re = 1000;
      s = 1 in the Newton regime (C_D = 0.44 of schiller and ewy above Re 1000), where the update

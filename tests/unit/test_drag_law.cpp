@@ -433,6 +433,29 @@ TEST(Scheme, TerminalDeviationFactorWithChengsLaw)
   EXPECT_LT(law::terminal_deviation_factor(law::Scheme::Exponential, 10.0, s), 0.0);
 }
 
+// The ratio the fix checks, (1 + s) h: it reaches the explicit limits where the linearised
+// factor 1 - (1 + s) h reaches 0 (monotone) and -1 (unstable); s is clipped to [0, kSlopeMax].
+TEST(Scheme, StabilityRatioIsWhereTheLinearisedFactorCrossesTheLimits)
+{
+  const law::StabilityLimits limits = law::stability_limits(law::Scheme::Explicit);
+  for (double s : {0.0, 0.3, 0.5, 0.9}) {
+    const double h_osc = limits.oscillating / (1.0 + s), h_unst = limits.unstable / (1.0 + s);
+    EXPECT_NEAR(law::terminal_deviation_factor(law::Scheme::Explicit, h_osc, s), 0.0, 1e-12);
+    EXPECT_NEAR(law::terminal_deviation_factor(law::Scheme::Explicit, h_unst, s), -1.0, 1e-12);
+    EXPECT_EQ(law::classify(law::stability_ratio(0.99 * h_osc, s), limits),
+              law::Stability::Monotone);
+    EXPECT_EQ(law::classify(law::stability_ratio(1.01 * h_osc, s), limits),
+              law::Stability::Oscillating);
+    EXPECT_EQ(law::classify(law::stability_ratio(0.99 * h_unst, s), limits),
+              law::Stability::Oscillating);
+    EXPECT_EQ(law::classify(law::stability_ratio(1.01 * h_unst, s), limits),
+              law::Stability::Unstable);
+  }
+  EXPECT_DOUBLE_EQ(law::stability_ratio(0.8, -0.4), 0.8);          // A falling with Re
+  EXPECT_DOUBLE_EQ(law::stability_ratio(0.8, 3.0), 0.8 * (1.0 + law::kSlopeMax));
+  EXPECT_DOUBLE_EQ(law::stability_ratio(0.8, NAN), 0.8);
+}
+
 TEST(Names, EverySchemeRoundTrips)
 {
   ASSERT_EQ(law::kSchemeCount, 3);
