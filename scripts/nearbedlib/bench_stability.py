@@ -20,7 +20,9 @@ Scenarios (DEM-only with the fix's analytic fluid, then coupled with nearbedFoam
            weight; the DEM step is 8 % of the Rayleigh time and dt/tau_p is set by the viscosity.
   coupled  nearbedFoam with LIGGGHTS in-process: a cluster of 8 spheres settling between a
            no-slip bed and lid (coupled_case.py), cells of 1 to 3 D, dt_DEM = 0.1 tau_p,
-           dt_f = N dt_DEM; momentumSource semiImplicit, and explicit for cells of D.
+           dt_f = N dt_DEM; momentumSource semiImplicit, and explicit for cells of D. The
+           coupling record gives the relaxation number dt_f/tau_p and the fluid's,
+           dt_f sum(3 pi mu D A)/(rho_f eps V) (the largest over the cells).
 
 Classes, the first that applies (CLASSES, classify()):
 
@@ -44,7 +46,8 @@ Classes, the first that applies (CLASSES, classify()):
                Verlet is the mean of two half steps, so a 2-cycle shows in the drag)
   stable       none of these
 
-The map is data/stability_map.csv and .png; data/stability_map.md holds its tables: where each
+The default grid (SWEEP, 1056 runs) takes 7 to 22 minutes on 2 cores busy with other jobs;
+--full (FULL, 6270 runs) is for a quiet machine. The map is data/stability_map.csv and .png; data/stability_map.md holds its tables: where each
 scheme fails and the fix's and the coupling's checks against the map (docs/benchmarks.md).
 """
 import argparse
@@ -128,7 +131,8 @@ _PATTERNS = {
     "eps": re.compile(r"still have a solid fraction above|nearbed_voidfraction = \S+ is outside"),
     "refused": re.compile(r"the (explicit|frozen|exponential) drag is unstable"),
     "warned": re.compile(r"WARNING: fix nearbed/drag \(id \S+\): the \w+ drag oscillates"),
-    "warned_relaxation": re.compile(r"relaxation number \S+ > "),
+    "warned_relaxation": re.compile(r"(?<!fluid )relaxation number \S+ > "),
+    "warned_fluid_relaxation": re.compile(r"fluid relaxation number \S+ > "),
     "warned_courant": re.compile(r"particle Courant number \S+ > "),
     "warned_cells": re.compile(r"cells smaller than \S+ particle volumes"),
 }
@@ -464,9 +468,11 @@ def _finish(spec, returncode, text, frames, seconds, extra=None):
     row.update(cls=classify(returncode, found, ev), refused_step=found["refused_step"],
                warned=found["warned"], warned_relaxation=found["warned_relaxation"],
                warned_courant=found["warned_courant"], warned_cells=found["warned_cells"],
+               warned_fluid_relaxation=found["warned_fluid_relaxation"],
                ke_max_ratio=ev["ke_max_ratio"], overshoot=ev["overshoot"],
                alternations=ev["alternations"], terminal_error=ev["terminal_error"],
                relaxation_max=ev.get("relaxation_max", float("nan")),
+               fluid_relaxation_max=ev.get("fluid_relaxation_max", float("nan")),
                particle_courant_max=ev.get("particle_courant_max", float("nan")),
                clamped_cells=ev.get("clamped", 0), frames=len(frames),
                returncode=returncode, seconds=round(seconds, 2), message=found["message"])
@@ -517,7 +523,8 @@ def run_coupled(spec, workdir):
             rec = coupled_case.read_record(case)
         extra = dict(clamped=int(np.nansum(rec["clamped_cells"])),
                      relaxation_max=float(np.nanmax(rec["relaxation"])),
-                     particle_courant_max=float(np.nanmax(rec["particle_Co"])))
+                     particle_courant_max=float(np.nanmax(rec["particle_Co"])),
+                     fluid_relaxation_max=float(np.nanmax(rec.get("fluid_relaxation", np.nan))))
         if np.any(rec["particles"] < len(pts)):
             text += "\nLost atoms (coupling record)"
     except (OSError, IndexError, KeyError, ValueError):
@@ -536,9 +543,12 @@ def run_one(spec, workdir, keep=False):
 
 
 # -------------------------------------------------------------------------------------- sweep
+# settle and carry depend on the density ratio only through tau_p (their classes were the same at
+# 1.05, 1.5, 2.5 and 8 on the full set), so the default grid runs them at the ends of the range
 SWEEP = dict(
     ratios=(0.03, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0, 5.0, 10.0, 30.0, 100.0),
     density_ratios=(1.05, 1.5, 2.5, 8.0),
+    free_density_ratios=(1.05, 8.0),
     reynolds=(0.1, 1.0, 10.0, 100.0),
     coupled_ratios=(0.1, 0.3, 1.0, 3.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 2.5, 8.0),
@@ -549,12 +559,14 @@ FULL = dict(
     ratios=(0.02, 0.03, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 1.7, 2.0, 2.5, 3.0,
             5.0, 10.0, 20.0, 30.0, 100.0),
     density_ratios=(1.05, 1.2, 1.5, 2.5, 4.0, 8.0),
+    free_density_ratios=(1.05, 1.2, 1.5, 2.5, 4.0, 8.0),
     reynolds=(0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0),
     coupled_ratios=(0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 1.5, 2.5, 8.0),
     coupled_cells=(1.0, 1.5, 2.0, 3.0),
 )
-QUICK = dict(ratios=(0.1, 0.7, 3.0), density_ratios=(2.5,), reynolds=(10.0,),
+QUICK = dict(ratios=(0.1, 0.7, 3.0), density_ratios=(2.5,), free_density_ratios=(2.5,),
+             reynolds=(10.0,),
              coupled_ratios=(1.0, 3.0), coupled_density_ratios=(2.5,), coupled_cells=(2.0,))
 
 
@@ -563,13 +575,14 @@ def sweep_specs(scenarios=SCENARIOS, quick=False, full=False):
     p = QUICK if quick else FULL if full else SWEEP
     specs = []
     for scheme in SCHEMES:
-        for s in p["density_ratios"]:
+        for s in sorted(set(p["density_ratios"]) | set(p["free_density_ratios"])):
+            free = s in p["free_density_ratios"]
             for r in p["ratios"]:
-                if "settle" in scenarios:
+                if "settle" in scenarios and free:
                     specs += [settle_spec(scheme, s, re, r, quick) for re in p["reynolds"]]
-                if "carry" in scenarios:
+                if "carry" in scenarios and free:
                     specs += [carry_spec(scheme, s, re, r, quick) for re in p["reynolds"]]
-                if "bed" in scenarios:
+                if "bed" in scenarios and s in p["density_ratios"]:
                     specs.append(bed_spec(scheme, s, r, quick))
         if "coupled" in scenarios:
             for s in p["coupled_density_ratios"]:
@@ -584,8 +597,9 @@ def sweep_specs(scenarios=SCENARIOS, quick=False, full=False):
 COLUMNS = ("scenario", "scheme", "density_ratio", "re_p", "cells_per_d", "source",
            "held_over_tau_p", "dt_dem_over_tau_p", "steps_held", "a_ref", "s_law", "h_start",
            "h_ref", "steps", "cls", "refused_step", "warned", "warned_relaxation",
-           "warned_courant", "warned_cells", "ke_max_ratio", "overshoot", "alternations",
-           "terminal_error", "relaxation_max", "particle_courant_max", "clamped_cells",
+           "warned_courant", "warned_cells", "warned_fluid_relaxation", "ke_max_ratio",
+           "overshoot", "alternations", "terminal_error", "relaxation_max",
+           "fluid_relaxation_max", "particle_courant_max", "clamped_cells",
            "frames", "returncode", "seconds", "message")
 
 
@@ -689,16 +703,18 @@ def check_agreement(rows):
 
 
 def coupling_agreement(rows):
-    """The coupling's relaxation-number and particle-Courant warnings against the classes."""
-    rs = [r for r in rows if r["scenario"] == "coupled"]
+    """The coupling's relaxation-number and particle-Courant warnings against the classes, over
+    the coupled runs the fix did not refuse (a refused run stops before the coupling's checks)."""
+    rs = [r for r in rows if r["scenario"] == "coupled" and r["cls"] != "refused"]
     out = []
-    for key, label in (("warned_relaxation", "relaxation number"),
+    for key, label in (("warned_relaxation", "relaxation number dt_f/tau_p"),
+                       ("warned_fluid_relaxation", "fluid relaxation number (explicit source)"),
                        ("warned_courant", "particle Courant number")):
         out.append(dict(check=label,
-                        warned_bad=sum(r[key] and r["cls"] != "stable" for r in rs),
-                        warned_stable=sum(r[key] and r["cls"] == "stable" for r in rs),
-                        quiet_bad=sum(not r[key] and r["cls"] != "stable" for r in rs),
-                        quiet_stable=sum(not r[key] and r["cls"] == "stable" for r in rs)))
+                        warned_bad=sum(bool(r.get(key)) and r["cls"] != "stable" for r in rs),
+                        warned_stable=sum(bool(r.get(key)) and r["cls"] == "stable" for r in rs),
+                        quiet_bad=sum(not r.get(key) and r["cls"] != "stable" for r in rs),
+                        quiet_stable=sum(not r.get(key) and r["cls"] == "stable" for r in rs)))
     return out
 
 
@@ -733,6 +749,7 @@ def markdown(rows):
         lines.append(f"| {a['layer']} | {a['scheme']} | {a['runs']} | {a['bad']} | {miss} | "
                      f"{alarm} |")
     lines += ["", "## The coupling's warnings against the map", "",
+              "Coupled runs that the fix did not refuse.", "",
               "| check | warned, not stable | warned, stable | quiet, not stable | quiet, stable |",
               "|---|---:|---:|---:|---:|"]
     for c in coupling_agreement(rows):
@@ -850,6 +867,9 @@ def cmd_stability(args):
         rows = run_sweep(specs, args.jobs, args.workdir,
                          log=(lambda m: print(m, flush=True)) if args.verbose else (lambda m: None))
         print(f"nearbed bench stability: {len(rows)} runs in {time.time() - t0:.0f} s")
+        if args.update and csv_path.exists():
+            # the scenarios run replace theirs in the existing map; the others are kept
+            rows = [r for r in read_csv(csv_path) if r["scenario"] not in args.scenarios] + rows
         write_csv(csv_path, rows)
     plot_map(png_path, rows)
     text = markdown(rows)
@@ -878,6 +898,9 @@ def add_subcommand(benches):
     p.add_argument("--workdir", type=os.path.abspath, default=None, metavar="DIR",
                    help="keep every run's inputs and outputs under DIR (default: a temporary "
                         "folder, removed)")
+    p.add_argument("--update", action="store_true",
+                   help="keep the rows of the other scenarios of an existing stability_map.csv "
+                        "in the output folder (with --scenarios: re-run some of the map)")
     p.add_argument("--replot", action="store_true",
                    help="no runs: redraw the map and the tables from the CSV in the output folder")
     p.add_argument("--verbose", action="store_true", help="print every run's class as it ends")

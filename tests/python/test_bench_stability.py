@@ -123,8 +123,11 @@ MESSAGES = {
               "voidfractionMin = 0.99 after 200 spreading iterations",
     "warning": "WARNING: fix nearbed/drag (id drag): the frozen drag oscillates at the run's "
                "start: atom 1 has tau = m/(3 pi mu D A) = 0.147222 (A = 1)",
-    "relaxation": "    relaxation number 3.2 > 1: particles relax within one fluid step to a "
-                  "fluid velocity frozen over it",
+    "relaxation": "    relaxation number 32 > 10: particles relax within one fluid step to a "
+                  "fluid velocity frozen over it, and beyond this limit the coupled relaxation "
+                  "oscillated in the stability map (docs/benchmarks.md)",
+    "fluid_relaxation": "    fluid relaxation number 2.5 > 1: with momentumSource explicit the "
+                        "fluid's relaxation towards its particles overshoots within a fluid step",
 }
 BANNER = ("trapFpe: Floating point exception trapping enabled (FOAM_SIGFPE).\n"
           "fileModificationChecking : Monitoring run-time modified files using timeStampMaster\n"
@@ -147,6 +150,9 @@ def test_scan_output_reads_the_messages():
     assert bs.scan_output(MESSAGES["spread"])["eps"]
     f = bs.scan_output(MESSAGES["warning"] + "\n" + MESSAGES["relaxation"])
     assert f["warned"] and f["warned_relaxation"] and not f["refused"]
+    assert not f["warned_fluid_relaxation"]
+    f = bs.scan_output(MESSAGES["fluid_relaxation"])
+    assert f["warned_fluid_relaxation"] and not f["warned_relaxation"]
 
 
 def test_classify_takes_the_first_class_that_applies():
@@ -215,3 +221,28 @@ def test_full_grid_contains_the_default_one():
         assert set(values) <= set(bs.FULL[key]), key
         assert len(bs.FULL[key]) > len(values), key
     assert len(bs.sweep_specs(full=True)) > 3 * len(bs.sweep_specs())
+
+
+def test_csv_round_trip_and_update_of_one_scenario(tmp_path, monkeypatch):
+    """--update replaces the rows of the scenarios run and keeps the others' (no runs here)."""
+    def row(scenario, cls):
+        r = {k: None for k in bs.COLUMNS}
+        r.update(scenario=scenario, scheme="explicit", density_ratio=2.5, re_p=1.0,
+                 cells_per_d=1.0, source="semiImplicit", held_over_tau_p=0.5, h_ref=0.5,
+                 cls=cls, warned=False, warned_relaxation=True, warned_courant=False,
+                 warned_cells=False, warned_fluid_relaxation=False, message="")
+        return r
+    bs.write_csv(tmp_path / "stability_map.csv", [row("settle", "stable"), row("coupled", "stable")])
+    back = bs.read_csv(tmp_path / "stability_map.csv")
+    assert [r["scenario"] for r in back] == ["settle", "coupled"]
+    assert back[1]["warned_relaxation"] is True and back[0]["held_over_tau_p"] == 0.5
+    monkeypatch.setattr(bs, "run_sweep", lambda specs, *a, **k: [row("coupled", "oscillating")])
+    monkeypatch.setattr(bs, "plot_map", lambda path, rows: None)
+    parser = __import__("argparse").ArgumentParser()
+    bs.add_subcommand(parser.add_subparsers())
+    args = parser.parse_args(["stability", "--scenarios", "coupled", "--update",
+                              "--output", str(tmp_path)])
+    assert bs.cmd_stability(args) == 0
+    rows = bs.read_csv(tmp_path / "stability_map.csv")
+    assert sorted((r["scenario"], r["cls"]) for r in rows) == [("coupled", "oscillating"),
+                                                               ("settle", "stable")]
