@@ -26,8 +26,14 @@ const char* const kEntries[] =
     "frozenFluid", "selfInducedVelocity", "demVariables"
 };
 
-// Documented limits of the printed checks
-const Foam::scalar kRelaxationLimit = 1;      // dt_f/tau_p
+// Documented limits of the printed checks, those of the relaxation numbers from the
+// stability map of `nearbed bench stability` (docs/benchmarks.md): with momentumSource
+// semiImplicit every coupled run was stable to dt_f/tau_p = 10 (cells of 1 to 3 D, density
+// ratios 1.05 to 8; one oscillated at 30); with explicit the runs oscillated by the fluid
+// relaxation number, not by dt_f/tau_p: stable to 6.6, oscillating from 15 (at Re_p = 0.01,
+// where the viscous step spreads a cell's momentum: the limit keeps a margin below 6.6)
+const Foam::scalar kRelaxationLimit = 10;     // dt_f/tau_p
+const Foam::scalar kFluidRelaxationLimit = 5; // dt_f sum(3 pi mu D A)/(rho_f eps V), explicit
 const Foam::scalar kParticleCourantLimit = 0.5;
 const Foam::scalar kFluidCourantLimit = 1;
 const Foam::scalar kCellParticleVolumeLimit = 2;
@@ -136,6 +142,7 @@ Foam::nearbedCoupling::nearbedCoupling
     clampedCells_(0),
     clampedCellsTotal_(0),
     maxRelaxation_(0),
+    maxFluidRelaxation_(0),
     maxParticleCourant_(0),
     maxFluidCourant_(0),
     bytes_(0),
@@ -143,7 +150,8 @@ Foam::nearbedCoupling::nearbedCoupling
     tFluidStart_(0),
     tFluidStep_(0),
     stepToParticles_(0), stepDem_(0), stepGather_(0), stepDeposit_(0),
-    stepVolumeError_(0), stepRelaxation_(0), stepParticleCourant_(0),
+    stepVolumeError_(0), stepRelaxation_(0), stepFluidRelaxation_(0),
+    stepParticleCourant_(0),
     stepClamped_(0),
     wallStart_(0),
     simStart_(mesh.time().value())
@@ -285,7 +293,7 @@ Foam::nearbedCoupling::nearbedCoupling
             << "fluid_z open_x open_y open_z volume_error clamped_cells "
             << "relaxation particle_Co fluid_Co t_fluid t_dem t_to_particles "
             << "t_gather t_deposit t_exchange bytes_min bytes_max "
-            << "particles_min particles_max" << nl
+            << "particles_min particles_max fluid_relaxation" << nl
             << "# impulse: the particles' drag impulse since the start [N s]; "
             << "fluid: the source the fluid received [N s]; open: the last "
             << "step's open part [N s]; times [s] of this step on the master, "
@@ -868,6 +876,8 @@ void Foam::nearbedCoupling::printChecks()
         return (above ? v > lim : v < lim) ? "  (beyond the limit)" : "";
     };
 
+    const bool explicitSource = source_->name() == "explicit";
+
     label capped = static_cast<const fluidVelocity&>(inputs_[0]).capped;
     reduce(capped, sumOp<label>());
     static_cast<const fluidVelocity&>(inputs_[0]).capped = 0;
@@ -878,6 +888,12 @@ void Foam::nearbedCoupling::printChecks()
         << "    relaxation number dt_f/tau_p  " << maxRelaxation_
         << "  (max; tau_p = m/(3 pi mu D A), limit " << kRelaxationLimit << ")"
         << limit(maxRelaxation_, kRelaxationLimit, true) << nl
+        << "    fluid relaxation number       " << maxFluidRelaxation_
+        << "  (max; dt_f sum(3 pi mu D A)/(rho_f eps V)"
+        << (explicitSource ? ", limit " + g6(kFluidRelaxationLimit) + ")"
+            : ", implicit in the source)").c_str()
+        << (explicitSource
+            ? limit(maxFluidRelaxation_, kFluidRelaxationLimit, true) : "") << nl
         << "    particle Courant              " << maxParticleCourant_
         << "  (max, limit " << kParticleCourantLimit << ")"
         << limit(maxParticleCourant_, kParticleCourantLimit, true) << nl
@@ -908,7 +924,18 @@ void Foam::nearbedCoupling::printChecks()
         WarningInFunction
             << "relaxation number " << maxRelaxation_ << " > "
             << kRelaxationLimit << ": particles relax within one fluid step "
-            << "to a fluid velocity frozen over it" << endl;
+            << "to a fluid velocity frozen over it, and beyond this limit "
+            << "the coupled relaxation oscillated in the stability map "
+            << "(docs/benchmarks.md)" << endl;
+    }
+    if (explicitSource && maxFluidRelaxation_ > kFluidRelaxationLimit)
+    {
+        WarningInFunction
+            << "fluid relaxation number " << maxFluidRelaxation_ << " > "
+            << kFluidRelaxationLimit << ": with momentumSource explicit the "
+            << "fluid's relaxation towards its particles overshoots within a "
+            << "fluid step (momentumSource semiImplicit takes it implicitly)"
+            << endl;
     }
     if (maxParticleCourant_ > kParticleCourantLimit)
     {
@@ -927,7 +954,7 @@ void Foam::nearbedCoupling::printChecks()
     stepsSincePrint_ = 0;
     maxVolumeError_ = 0;
     clampedCells_ = 0;
-    maxRelaxation_ = maxParticleCourant_ = maxFluidCourant_ = 0;
+    maxRelaxation_ = maxFluidRelaxation_ = maxParticleCourant_ = maxFluidCourant_ = 0;
     bytes_ = 0;
     tDem_ = tToParticles_ = tGather_ = tDeposit_ = tFluid_ = 0;
 }
@@ -982,6 +1009,22 @@ void Foam::nearbedCoupling::evolve()
     }
     reduce(relax, maxOp<scalar>());
     reduce(courant, maxOp<scalar>());
+
+    // Fluid relaxation number: the fluid of a cell relaxes towards its
+    // particles at the rate Ksl/eps of the semi-implicit source (UEqn.H)
+    scalar fluidRelax = 0;
+    const scalarField& V = mesh_.V();
+    forAll(V, c)
+    {
+        fluidRelax = max
+        (
+            fluidRelax,
+            dt*dragCoeff_[c]/(fix_.rhoFluid*voidfraction_[c]*V[c])
+        );
+    }
+    reduce(fluidRelax, maxOp<scalar>());
+    maxFluidRelaxation_ = max(maxFluidRelaxation_, fluidRelax);
+    stepFluidRelaxation_ = fluidRelax;
     maxRelaxation_ = max(maxRelaxation_, relax);
     maxParticleCourant_ = max(maxParticleCourant_, courant);
     stepRelaxation_ = relax;
@@ -1040,7 +1083,8 @@ void Foam::nearbedCoupling::afterFluid()
             << fluidCourant << ' ' << tFluidStep_ << ' ' << stepDem_ << ' '
             << stepToParticles_ << ' ' << stepGather_ << ' ' << stepDeposit_
             << ' ' << extreme[0] << ' ' << -extreme[2] << ' ' << extreme[1]
-            << ' ' << -extreme[4] << ' ' << extreme[3] << endl;
+            << ' ' << -extreme[4] << ' ' << extreme[3] << ' '
+            << stepFluidRelaxation_ << endl;
     }
 
     // Progress

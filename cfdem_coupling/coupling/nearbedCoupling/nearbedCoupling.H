@@ -121,6 +121,7 @@ class nearbedCoupling
         label clampedCells_;
         label clampedCellsTotal_;
         scalar maxRelaxation_;
+        scalar maxFluidRelaxation_;
         scalar maxParticleCourant_;
         scalar maxFluidCourant_;
         long long bytes_;
@@ -133,7 +134,8 @@ class nearbedCoupling
 
         // This step's values, for the record
         scalar stepToParticles_, stepDem_, stepGather_, stepDeposit_;
-        scalar stepVolumeError_, stepRelaxation_, stepParticleCourant_;
+        scalar stepVolumeError_, stepRelaxation_, stepFluidRelaxation_;
+        scalar stepParticleCourant_;
         label stepClamped_;
         scalar wallStart_;
         scalar simStart_;
