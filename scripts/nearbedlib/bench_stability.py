@@ -46,9 +46,10 @@ Classes, the first that applies (CLASSES, classify()):
                Verlet is the mean of two half steps, so a 2-cycle shows in the drag)
   stable       none of these
 
-The default grid (SWEEP, 1056 runs) takes 7 to 22 minutes on 2 cores busy with other jobs;
---full (FULL, 6270 runs) is for a quiet machine. The map is data/stability_map.csv and .png; data/stability_map.md holds its tables: where each
-scheme fails and the fix's and the coupling's checks against the map (docs/benchmarks.md).
+The default grid (SWEEP, 1056 runs) took 22 minutes on 2 cores with another sweep running on
+both; --full (FULL, 6270 runs) is for a quiet machine. The map is data/stability_map.csv and
+.png; data/stability_map.md holds its tables: where each scheme fails and the fix's and the
+coupling's checks against the map (docs/benchmarks.md).
 """
 import argparse
 import concurrent.futures
