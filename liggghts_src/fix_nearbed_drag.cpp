@@ -1123,11 +1123,16 @@ FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_local(long steps) const
 {
   Stiffest s = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
   const double interval = update->dt * steps;
+  const double oscillating = law::stability_limits(scheme_).oscillating;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double r = dt_over_tau(i) * steps;
-    if (!(law::stability_ratio(r, law::kSlopeMax) > s.ratio)) continue;
-    const double slope = law::stability_ratio(1.0, law_slope(i)) - 1.0;
+    const double r_max = law::stability_ratio(r, law::kSlopeMax);
+    if (!(r_max > s.ratio)) continue;
+    // below the lower limit whatever s is, nothing is reported: the law is not evaluated again
+    // (every run start of a coupled run comes here)
+    const double slope = (r_max > oscillating) ? law::stability_ratio(1.0, law_slope(i)) - 1.0
+                                               : 0.0;
     const double ratio = law::stability_ratio(r, slope);
     if (ratio > s.ratio)
       s = Stiffest{r, interval / r, state_[i][ACORR], slope, state_[i][RE], ratio, atom->tag[i], i};

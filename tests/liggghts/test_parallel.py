@@ -33,9 +33,12 @@ def script(processors, scheme):
               "fix integr mobile nve/sphere",
               "timestep 2e-5",
               "thermo_style custom step atoms f_drag[1] f_drag[3]",
-              "thermo 100",
-              "run 1000",
-              lc.dump_line(1, "dump.par", COLS),
+              "thermo 100"]
+    # frozen holds the drag over a run: runs of 100 steps (N dt/tau = 0.12 for the fastest
+    # grain), as a coupling would; one run of 1000 would be beyond its stability limit
+    lines += (["variable k loop 10", "label runs", "run 100", "next k", "jump SELF runs"]
+              if "frozen" in scheme else ["run 1000"])
+    lines += [lc.dump_line(1, "dump.par", COLS),
               "dump_modify nbdump thresh id > %d" % (NX * NY),
               "run 0"]
     return "\n".join(lines)
