@@ -12,8 +12,8 @@ import sys
 
 import numpy as np
 
-from . import (bed, bedload_case, bench_accuracy, channel, environment, foam_case, profiles,
-               resolved_cli, validate)
+from . import (bed, bedload_case, bench_accuracy, bench_stability, channel, environment,
+               foam_case, profiles, resolved_cli, validate)
 
 
 def absolute_path(path):
@@ -315,6 +315,7 @@ def main(argv):
     bench = sub.add_parser("bench", help="benchmarks (docs/benchmarks.md)")
     benches = bench.add_subparsers(dest="bench_command", required=True)
     bench_accuracy.add_subcommand(benches)
+    bench_stability.add_subcommand(benches)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
