@@ -26,13 +26,15 @@ const char* const kEntries[] =
     "frozenFluid", "selfInducedVelocity", "demVariables"
 };
 
-// Documented limits of the printed checks, those of the relaxation numbers from the
-// stability map of `nearbed bench stability` (docs/benchmarks.md): with momentumSource
-// semiImplicit every coupled run was stable to dt_f/tau_p = 10 (cells of 1 to 3 D, density
-// ratios 1.05 to 8; one oscillated at 30); with explicit the runs oscillated by the fluid
-// relaxation number, not by dt_f/tau_p: stable to 6.6, oscillating from 15 (at Re_p = 0.01,
-// where the viscous step spreads a cell's momentum: the limit keeps a margin below 6.6)
-const Foam::scalar kRelaxationLimit = 10;     // dt_f/tau_p
+// Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md). The
+// relaxation number: the stability map's loose cluster of 8 spheres (`nearbed bench
+// stability`) was stable with momentumSource semiImplicit to dt_f/tau_p = 10, but a packed bed
+// is not: the bedload case with ewy (A up to 14 in the bed) at dt_f/tau_p = 5.5 drives the bed
+// back and forth (q +-5e-6 m^2/s at Theta 0.05), at 0.51 it stays at rest; so the limit stays
+// at 1. The fluid relaxation number, with momentumSource explicit: stable to 6.6, oscillating
+// from 15 (at Re_p = 0.01, where the viscous step spreads a cell's momentum: the limit keeps a
+// margin below 6.6)
+const Foam::scalar kRelaxationLimit = 1;      // dt_f/tau_p
 const Foam::scalar kFluidRelaxationLimit = 5; // dt_f sum(3 pi mu D A)/(rho_f eps V), explicit
 const Foam::scalar kParticleCourantLimit = 0.5;
 const Foam::scalar kFluidCourantLimit = 1;
