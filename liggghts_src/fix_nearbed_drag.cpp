@@ -100,9 +100,11 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   bed_(BedSource::None), bed_z0_(0.0),
   bed_group_bit_(0), bed_every_(1),
   buoyancy_(false), vmax_given_(0.0),
+  buried_(false), buried_depth_(0.0), buried_speed_(0.0), buried_every_(1),
   bed_surface_(NULL), bed_updated_step_(-1),
   state_(NULL), window_time_(0.0), announced_(false), warned_interval_(0.0),
-  integrated_bit_(0), frozen_ready_(false),
+  integrated_bit_(0), moved_bit_(0), static_to_coupling_(false), buried_checked_step_(-1),
+  frozen_ready_(false),
   velocity_bound_(HUGE_VAL), fluid_speed_(0.0), settling_speed_(0.0), particle_speed_(0.0),
   run_active_(false), group_count_start_(0), clips_height_(0.0), clips_voidfraction_(0.0),
   sums_step_(-1), dt_over_tau_step_(-1), dt_over_tau_max_(0.0),
@@ -111,8 +113,9 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   u_uniform_[0] = u_uniform_[1] = u_uniform_[2] = 0.0;
   gravity_[0] = gravity_[1] = gravity_[2] = 0.0;
   drag_local_[0] = drag_local_[1] = drag_local_[2] = 0.0;
+  for (int k = 0; k < 4; ++k) held_local_[k] = 0.0;
   frozen_clips_[0] = frozen_clips_[1] = 0.0;
-  for (int k = 0; k <= CLIPS_VOIDFRACTION; ++k) sums_[k] = 0.0;
+  for (int k = 0; k < NSUMS; ++k) sums_[k] = 0.0;
   stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0, -1};
   bed_settings_.z0 = 0.0;
   bed_settings_.bin_xy = 0.0;
@@ -131,7 +134,7 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = -1;
   extlist = new int[NELEMENTS];
-  for (int k = 0; k < NELEMENTS; ++k) extlist[k] = (k <= DRAG_Z) ? 1 : 0;
+  for (int k = 0; k < NELEMENTS; ++k) extlist[k] = (k <= DRAG_Z || k >= HELD_COUNT) ? 1 : 0;
   restart_peratom = 1;
   restart_global = 1;
 
@@ -169,6 +172,11 @@ void FixNearbedDrag::parse_arguments(int narg, char **arg)
   const NumberRule fraction = {"a solid fraction in (0,1)", 0.0, 1.0, true, true, false};
   const NumberRule steps = {"a whole number of steps in [1,1e9]", 1.0, 1e9, false, false, true};
   const NumberRule vmax = {"a positive velocity", 0.0, HUGE_VAL, true, false, false};
+  const NumberRule depth = {"a depth DEPTH > 0 in diameters below the bed surface", 0.0, HUGE_VAL,
+                            true, false, false};
+  const NumberRule speed = {"a speed SPEED >= 0", 0.0, HUGE_VAL, false, false, false};
+  const NumberRule every = {"a whole number of steps EVERY in [1,1e9]", 1.0, 1e9, false, false,
+                            true};
 
   int iarg = 3;
   while (iarg < narg) {
@@ -299,6 +307,13 @@ void FixNearbedDrag::parse_arguments(int narg, char **arg)
       }
       bed_group_bit_ = group->bitmask[ig];
       iarg += 2;
+    } else if (strcmp(key, "buried") == 0) {
+      require_args(iarg, 3, narg, key, "DEPTH SPEED EVERY");
+      buried_depth_ = number(arg[iarg+1], key, depth);
+      buried_speed_ = number(arg[iarg+2], key, speed);
+      buried_every_ = static_cast<int>(number(arg[iarg+3], key, every));
+      buried_ = true;
+      iarg += 4;
     } else if (strcmp(key, "vmax") == 0) {
       require_args(iarg, 1, narg, key, vmax.expected);
       vmax_given_ = number(arg[iarg+1], key, vmax);
@@ -360,6 +375,14 @@ void FixNearbedDrag::check_settings()
     error->fix_error(FLERR, this, "keyword 'buoyancy' is for fluid uniform or channel; with fluid "
                                   "coupled the pressure-gradient force is the per-atom property "
                                   "nearbed_fpg");
+
+  if (buried_ && bed_ == BedSource::None)
+    error->fix_error(FLERR, this, "keyword 'buried' finds the particles buried below the bed "
+                                  "surface: missing keyword 'bed' (plane | particles | coupled)");
+  if (buried_ && scheme_ == law::Scheme::Frozen)
+    error->fix_error(FLERR, this, "keyword 'buried' holds the drag of buried particles between "
+                                  "its checks; scheme frozen holds the drag of every particle "
+                                  "over the run already");
 
   const char *const bed_keywords[5] = {"bed_bin", "bed_slab", "bed_fraction", "bed_every", "bed_group"};
   if (bed_ != BedSource::Particles)
@@ -500,6 +523,7 @@ void FixNearbedDrag::init()
   }
 
   check_other_drag_fixes();
+  update_moved_bit();
   integrated_bit_ = 0;
   if (scheme_ == law::Scheme::Exponential) check_exponential_requirements();
 
@@ -546,6 +570,9 @@ void FixNearbedDrag::init()
       fprintf(screen, ", bed columns %g, slabs %g, solid fraction %g, every %d steps",
               bed_settings_.bin_xy, bed_settings_.slab_dz, bed_settings_.solid_fraction, bed_every_);
     if (vmax_given_ > 0.0) fprintf(screen, ", vmax %g", vmax_given_);
+    if (buried_)
+      fprintf(screen, ", drag held below %g D under the bed surface at speeds below %g, every "
+              "particle evaluated every %d steps", buried_depth_, buried_speed_, buried_every_);
     fprintf(screen, "\n");
   }
 }
@@ -576,6 +603,75 @@ void FixNearbedDrag::check_other_drag_fixes()
                                group->names[other->igroup], group->names[igroup]);
       error->fix_error(FLERR, this, msg.c_str());
     }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   static particles: of the group, moved by no time-integration fix. Once they are the
+   coupling's (leave_static_to_coupling), the fix leaves them out of every loop: the coupling
+   evaluates their drag from the fluid at their fixed positions (coupled_drag) and keeps them out
+   of its exchanges, and checks every coupling step that none of them moved.
+------------------------------------------------------------------------- */
+
+void FixNearbedDrag::update_moved_bit()
+{
+  moved_bit_ = 0;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (modify->fix[k]->time_integrate) moved_bit_ |= modify->fix[k]->groupbit;
+}
+
+bool FixNearbedDrag::is_static(int i) const
+{
+  return (atom->mask[i] & groupbit) && !(atom->mask[i] & moved_bit_);
+}
+
+void FixNearbedDrag::leave_static_to_coupling()
+{
+  update_moved_bit();
+  static_to_coupling_ = true;
+  // their share of the forces and their columns: nothing of this fix
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (is_static(i))
+      for (int k = 0; k < NCOLUMNS; ++k) state_[i][k] = 0.0;
+}
+
+const char *FixNearbedDrag::bed_source_name() const
+{
+  switch (bed_) {
+    case BedSource::Plane: return "plane";
+    case BedSource::Particles: return "particles";
+    case BedSource::Coupled: return "coupled";
+    case BedSource::None: break;
+  }
+  return "none";
+}
+
+void FixNearbedDrag::coupled_drag(int n, const double *diameter, const double *z, const double *uf,
+                                  const double *v, const double *eps, const double *zbed,
+                                  double *force, double *coeff)
+{
+  if (bed_ == BedSource::Particles)
+    error->one(FLERR, "fix nearbed/drag: coupled_drag() has no bed estimate of the particles");
+  const law::FluidScales fluid = law::fluid_scales(rho_f_, nu_);
+  const bool needs_eps = law::uses_void_fraction(model_);
+  std::vector<double> hd(n > 0 ? n : 1), re(n > 0 ? n : 1), e(n > 0 ? n : 1), a(n > 0 ? n : 1);
+  // as gather_inputs_for and apply_drag compute them, operation for operation
+  for (int k = 0; k < n; ++k) {
+    double u[3];
+    for (int d = 0; d < 3; ++d) u[d] = uf[3 * k + d] - v[3 * k + d];
+    const double speed2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    re[k] = law::reynolds(fluid, std::sqrt(speed2), diameter[k]);
+    if (bed_ == BedSource::Plane) hd[k] = (z[k] - bed_z0_) / diameter[k];
+    else if (bed_ == BedSource::Coupled && zbed) hd[k] = (z[k] - zbed[k]) / diameter[k];
+    else hd[k] = 0.0;
+    e[k] = eps ? eps[k] : 1.0;
+  }
+  law::correction_batch(model_, n, hd.data(), re.data(), needs_eps ? e.data() : NULL, params_,
+                        a.data());
+  for (int k = 0; k < n; ++k) {
+    const double c = law::stokes_coefficient(fluid, diameter[k]) * a[k];
+    for (int d = 0; d < 3; ++d) force[3 * k + d] = c * (uf[3 * k + d] - v[3 * k + d]);
+    coeff[k] = c;
   }
 }
 
@@ -739,6 +835,11 @@ int FixNearbedDrag::gather_inputs_for(int first, int last, ChunkChecks &checks)
   const bool count_height = law::uses_bed(model_);
   const bool count_voidfraction = law::uses_void_fraction(model_);
   const int group_bit = groupbit;
+  const int moved_bits = static_to_coupling_ ? moved_bit_ : ~0;
+  const bool skip_held = checks.skip_held;
+  const double *const *state = state_;
+  int *held = batch_held_.data();
+  int nheld = 0;
   int *index = batch_index_.data();
   double *ur = batch_ur_.data();
   double *re = batch_re_.data();
@@ -749,7 +850,11 @@ int FixNearbedDrag::gather_inputs_for(int first, int last, ChunkChecks &checks)
   int clips_height = 0, clips_voidfraction = 0;
   int n = 0;
   for (int i = first; i < last; ++i) {
-    if (!(mask[i] & group_bit)) continue;
+    if (!(mask[i] & group_bit) || !(mask[i] & moved_bits)) continue;
+    if (skip_held && state[i][HELD] != 0.0) {
+      held[nheld++] = i;
+      continue;
+    }
     double uf[3], e;
     if (F == FluidSource::Uniform) {
       uf[0] = u_uniform[0]; uf[1] = u_uniform[1]; uf[2] = u_uniform[2];
@@ -803,6 +908,7 @@ int FixNearbedDrag::gather_inputs_for(int first, int last, ChunkChecks &checks)
   checks.bad_velocity = bad_velocity;
   checks.clips_height = clips_height;
   checks.clips_voidfraction = clips_voidfraction;
+  checks.held = nheld;
   return n;
 }
 
@@ -851,6 +957,7 @@ void FixNearbedDrag::update_bed_surface()
 void FixNearbedDrag::apply_drag(Pass pass)
 {
   double **f = atom->f;
+  const double *const *v = atom->v;
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
@@ -859,6 +966,19 @@ void FixNearbedDrag::apply_drag(Pass pass)
   const bool step = pass != Pass::Setup;        // a time step: impulse and clips count
   const double half_dt = 0.5 * dt;
   const bool checked_step = pass == Pass::Step;  // velocity bound and stability checked here
+
+  // buried: every particle's drag is evaluated (and the buried ones found) at the start of a run
+  // and every buried_every_ steps; in between the buried keep theirs
+  const bool evaluate_all = !buried_ || pass != Pass::Step
+                            || update->ntimestep - buried_checked_step_ >= buried_every_;
+  if (buried_ && evaluate_all) buried_checked_step_ = update->ntimestep;
+  // a held drag is an explicit update over the hold: buried only where that is monotone
+  const double hold_dt = dt * (buried_every_ < update->nsteps ? buried_every_
+                               : (update->nsteps > 0 ? update->nsteps : 1));
+  const double hold_limit = law::stability_limits(law::Scheme::Frozen).oscillating;
+  const double buried_below = -buried_depth_;
+  const double buried_speed2 = buried_speed_ * buried_speed_;
+  double held_sum[4] = {0.0, 0.0, 0.0, 0.0};
 
   if (bed_ == BedSource::Particles &&
       (bed_updated_step_ < 0 || update->ntimestep - bed_updated_step_ >= bed_every_)) {
@@ -870,6 +990,7 @@ void FixNearbedDrag::apply_drag(Pass pass)
   // pass 1 packs (and checks) the inputs of the law, pass 2 evaluates it over the packed arrays
   // (vectorised where it pays, see nearbed_drag_batch.h), pass 3 applies the forces.
   batch_index_.resize(kChunk);
+  batch_held_.resize(kChunk);
   batch_hd_.resize(kChunk);
   batch_re_.resize(kChunk);
   batch_eps_.resize(kChunk);
@@ -900,6 +1021,7 @@ void FixNearbedDrag::apply_drag(Pass pass)
   const double relative_bound = velocity_bound_ - fluid_speed_;
   checks.relative_bound2 = !checked_step ? HUGE_VAL
                            : relative_bound > 0.0 ? relative_bound * relative_bound : 0.0;
+  checks.skip_held = !evaluate_all;
 
   for (int first = 0; first < nlocal; first += kChunk) {
     const int last = first + kChunk < nlocal ? first + kChunk : nlocal;
@@ -958,10 +1080,42 @@ void FixNearbedDrag::apply_drag(Pass pass)
       s[HD] = (bed_ == BedSource::None) ? 0.0 : law::clip_height(batch_hd_[k]);
       s[ACORR] = a;
       drag_sum[0] += fd[0]; drag_sum[1] += fd[1]; drag_sum[2] += fd[2];
+      if (buried_) {
+        // buried: deeper than buried_depth_ below the bed surface (h/D unclipped), slow, and a
+        // hold of its drag monotone
+        const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+        const bool buried = batch_hd_[k] < buried_below && v2 < buried_speed2
+                            && c * hold_dt <= hold_limit * rmass[i];
+        s[HELD] = buried ? 1.0 : 0.0;
+        if (buried) {
+          held_sum[0] += 1.0;
+          held_sum[1] += fd[0]; held_sum[2] += fd[1]; held_sum[3] += fd[2];
+        }
+      }
     }
     if (non_finite) stop_non_finite(n);
+
+    // the buried particles of this chunk keep the drag of their last evaluation
+    for (int k = 0; k < checks.held; ++k) {
+      const int i = batch_held_[k];
+      double *s = state_[i];
+      f[i][0] += s[FX]; f[i][1] += s[FY]; f[i][2] += s[FZ];
+      if (buoyancy) {
+        const double diameter = 2.0 * radius[i];
+        const double displaced = displaced_coeff * diameter * diameter * diameter;
+        f[i][0] -= displaced * gravity[0];
+        f[i][1] -= displaced * gravity[1];
+        f[i][2] -= displaced * gravity[2];
+      }
+      if (fpg) { f[i][0] += fpg[i][0]; f[i][1] += fpg[i][1]; f[i][2] += fpg[i][2]; }
+      s[IX] += dt * s[FX]; s[IY] += dt * s[FY]; s[IZ] += dt * s[FZ];
+      drag_sum[0] += s[FX]; drag_sum[1] += s[FY]; drag_sum[2] += s[FZ];
+      held_sum[0] += 1.0;
+      held_sum[1] += s[FX]; held_sum[2] += s[FY]; held_sum[3] += s[FZ];
+    }
   }
   drag_local_[0] = drag_sum[0]; drag_local_[1] = drag_sum[1]; drag_local_[2] = drag_sum[2];
+  for (int k = 0; k < 4; ++k) held_local_[k] = held_sum[k];
   sums_step_ = dt_over_tau_step_ = -1;
   if (step) {
     window_time_ += dt;
@@ -1000,7 +1154,7 @@ void FixNearbedDrag::apply_frozen_drag(Pass pass)
   double drag_sum[3] = {0.0, 0.0, 0.0};
   bool bad_velocity = false;
   for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!acts_on(mask[i])) continue;
     double *s = state_[i];
     f[i][0] += s[FX]; f[i][1] += s[FY]; f[i][2] += s[FZ];
     if (buoyancy) {
@@ -1047,7 +1201,7 @@ void FixNearbedDrag::reject_bad_particle(int first, int last, Pass pass)
 {
   const double *const *v = atom->v;
   for (int i = first; i < last; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
+    if (!acts_on(atom->mask[i])) continue;
     const tagint tag = atom->tag[i];
     const double diameter = 2.0 * atom->radius[i];
     if (!(diameter > 0.0) || !(diameter <= DBL_MAX))
@@ -1104,7 +1258,7 @@ FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_local(long steps) const
   Stiffest s = {0.0, 0.0, 0.0, 0, -1};
   const double interval = update->dt * steps;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
+    if (!acts_on(atom->mask[i])) continue;
     const double r = dt_over_tau(i) * steps;
     if (r > s.dt_over_tau) s = Stiffest{r, interval / r, state_[i][ACORR], atom->tag[i], i};
   }
@@ -1212,7 +1366,7 @@ void FixNearbedDrag::update_velocity_bound()
   if (fluid_ == FluidSource::Uniform) local[0] = norm(u_uniform_);
   else if (fluid_ == FluidSource::Channel) local[0] = fabs(channel_umax_);
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
+    if (!acts_on(atom->mask[i])) continue;
     double force = atom->rmass[i] * g;
     if (fluid_ == FluidSource::Coupled) {
       local[0] = fmax(local[0], norm(fix_uf_->array_atom[i]));
@@ -1246,14 +1400,15 @@ std::string FixNearbedDrag::velocity_bound_text() const
 
 double FixNearbedDrag::compute_vector(int n)
 {
-  if (n <= CLIPS_VOIDFRACTION) {
+  if (n <= CLIPS_VOIDFRACTION || n >= HELD_COUNT) {
     if (sums_step_ != update->ntimestep) {
-      const double local[CLIPS_VOIDFRACTION + 1] = {drag_local_[0], drag_local_[1], drag_local_[2],
-                                                    clips_height_, clips_voidfraction_};
-      MPI_Allreduce(local, sums_, CLIPS_VOIDFRACTION + 1, MPI_DOUBLE, MPI_SUM, world);
+      const double local[NSUMS] = {drag_local_[0], drag_local_[1], drag_local_[2], clips_height_,
+                                   clips_voidfraction_, held_local_[0], held_local_[1],
+                                   held_local_[2], held_local_[3]};
+      MPI_Allreduce(local, sums_, NSUMS, MPI_DOUBLE, MPI_SUM, world);
       sums_step_ = update->ntimestep;
     }
-    return sums_[n];
+    return n <= CLIPS_VOIDFRACTION ? sums_[n] : sums_[CLIPS_VOIDFRACTION + 1 + n - HELD_COUNT];
   }
   if (n == DT_OVER_TAU_MAX) {
     if (dt_over_tau_step_ != update->ntimestep) {
@@ -1302,7 +1457,7 @@ void FixNearbedDrag::begin_input_update()
   const double *const *fpg = (fluid_ == FluidSource::Coupled) ? fix_fpg_->array_atom : NULL;
   const double displaced_coeff = rho_f_ * M_PI / 6.0;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!acts_on(mask[i])) continue;
     const double *s = state_[i];
     f[i][0] -= s[FX]; f[i][1] -= s[FY]; f[i][2] -= s[FZ];
     if (fpg) { f[i][0] -= fpg[i][0]; f[i][1] -= fpg[i][1]; f[i][2] -= fpg[i][2]; }
@@ -1425,8 +1580,10 @@ void FixNearbedDrag::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  // files of earlier versions hold fewer columns (no HELD): the rest start at zero
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
-  for (int k = 0; k < NCOLUMNS; ++k) state_[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < NCOLUMNS; ++k) state_[nlocal][k] = (k < stored) ? extra[nlocal][m++] : 0.0;
 }
 
 int FixNearbedDrag::size_restart(int) { return NCOLUMNS + 1; }

@@ -32,14 +32,16 @@ namespace LAMMPS_NS {
 
 class FixNearbedDrag : public Fix {
  public:
-  //- Columns of the per-atom array (1-based in f_ID[i]): drag force, Re_p, h/D, A, impulse.
-  enum Column { FX, FY, FZ, RE, HD, ACORR, IX, IY, IZ, NCOLUMNS };
+  //- Columns of the per-atom array (1-based in f_ID[i]): drag force, Re_p, h/D, A, impulse, and
+  //  whether the drag is held (keyword buried).
+  enum Column { FX, FY, FZ, RE, HD, ACORR, IX, IY, IZ, HELD, NCOLUMNS };
 
   //- Elements of the global vector (1-based in f_ID[i]): total drag on the group; particle-steps
   //  of the current run whose h/D, eps was clipped by the law; largest dt/tau of the last step;
-  //  the velocity bound of the run.
+  //  the velocity bound of the run; the particles found buried (their drag held) at the last
+  //  step and their total drag.
   enum Element { DRAG_X, DRAG_Y, DRAG_Z, CLIPS_HEIGHT, CLIPS_VOIDFRACTION, DT_OVER_TAU_MAX,
-                 VELOCITY_BOUND, NELEMENTS };
+                 VELOCITY_BOUND, HELD_COUNT, HELD_X, HELD_Y, HELD_Z, NELEMENTS };
 
   FixNearbedDrag(class LAMMPS *, int, char **);
   ~FixNearbedDrag();
@@ -86,6 +88,28 @@ class FixNearbedDrag : public Fix {
   bool fluid_is_coupled() const { return fluid_ == FluidSource::Coupled; }
   bool bed_is_coupled() const { return bed_ == BedSource::Coupled; }
   bool uses_void_fraction() const { return nearbed::drag::uses_void_fraction(model_); }
+  bool uses_bed() const { return nearbed::drag::uses_bed(model_); }
+  //- Whether the fix reads the bed elevation: the law's wall factor, or keyword buried
+  bool needs_bed() const { return uses_bed() || buried_; }
+  //- none | plane | particles | coupled
+  const char *bed_source_name() const;
+
+  //- Static particles, the coupling's: particles of the group that no time-integration fix
+  //  moves. After leave_static_to_coupling() the fix no longer touches them (no drag, no
+  //  pressure-gradient force, zero per-atom columns): the coupling evaluates their drag with
+  //  coupled_drag() from the fluid at their fixed positions and keeps them out of its exchanges.
+  void leave_static_to_coupling();
+  bool static_left_to_coupling() const { return static_to_coupling_; }
+  //- Whether local atom i is static (of the group, in no integrated group; as of the last init)
+  bool is_static(int i) const;
+  //- The drag this fix gives a particle at rest in its coupled inputs, F = 3 pi mu D A (u_f - v):
+  //  for n particles, their diameter, centre height z, u_f, v (3 each), eps and the coupled bed
+  //  elevation zbed (read as the fix's bed source reads it: ignored with bed plane or no bed;
+  //  eps and zbed may be NULL when the law does not use them); gives force (3 each) and the
+  //  linear coefficient 3 pi mu D A. The same law, batch and parameters as post_force.
+  void coupled_drag(int n, const double *diameter, const double *z, const double *uf,
+                    const double *v, const double *eps, const double *zbed, double *force,
+                    double *coeff);
 
  private:
   enum class FluidSource { Uniform, Channel, Coupled };
@@ -94,6 +118,9 @@ class FixNearbedDrag : public Fix {
   //  collective checks after it); a step evaluates it from the half-step velocities. The first step
   //  of a `run N pre no`, which has no setup, is a step followed by the checks of a setup.
   enum class Pass { Setup, FirstStep, Step };
+
+  //- The global vector elements summed over the ranks together (the others are reduced apart)
+  static constexpr int NSUMS = 9;
 
   //- A number a keyword accepts: the text of the error message and the accepted interval.
   struct NumberRule {
@@ -109,6 +136,8 @@ class FixNearbedDrag : public Fix {
     double relative_bound2;
     bool bad_input, bad_velocity;
     int clips_height, clips_voidfraction;
+    bool skip_held;          // in: leave out the particles whose drag is held (into batch_held_)
+    int held;                // out: how many
   };
 
   //- The particle with the largest ratio of the interval its drag is held (dt, or the run's
@@ -136,6 +165,10 @@ class FixNearbedDrag : public Fix {
   bool buoyancy_;
   double gravity_[3];
   double vmax_given_;          // velocity bound of the vmax keyword; 0: derived at each setup
+  bool buried_;                // keyword buried: the drag of buried particles is held
+  double buried_depth_;        // buried: centre more than this many diameters below the bed
+  double buried_speed_;        // ... and slower than this
+  int buried_every_;           // ... re-checked (the drag of all evaluated) every this many steps
   std::set<std::string> given_;  // keywords given
 
   // state
@@ -147,6 +180,9 @@ class FixNearbedDrag : public Fix {
   bool announced_;           // settings echoed to the screen
   double warned_interval_;   // interval held (dt, or the run's length with frozen) last warned about
   int integrated_bit_;       // groups integrated by velocity Verlet (nve/sphere, nve): exponential
+  int moved_bit_;            // groups of every time-integration fix (static: none of them)
+  bool static_to_coupling_;  // the static particles are the coupling's
+  bigint buried_checked_step_; // buried: step of the last evaluation of every particle's drag
   bool frozen_ready_;        // frozen: the next run's force is evaluated (setup, end_input_update)
   double frozen_clips_[2];   // frozen: h/D, eps clips of the held evaluation on this rank
 
@@ -158,16 +194,18 @@ class FixNearbedDrag : public Fix {
   double clips_height_, clips_voidfraction_;
   Stiffest stiffest_run_;
 
-  // per step: total drag on this rank, reduced on demand with the clip counts, and dt/tau max
+  // per step: total drag on this rank, reduced on demand with the clip counts and the held
+  // particles, and dt/tau max
   double drag_local_[3];
-  double sums_[CLIPS_VOIDFRACTION + 1];
+  double held_local_[4];     // held particles and their drag
+  double sums_[NSUMS];
   bigint sums_step_, dt_over_tau_step_;
   double dt_over_tau_max_;
 
   class FixPropertyAtom *fix_uf_, *fix_voidfraction_, *fix_zbed_, *fix_fpg_;
 
   // per-step work arrays of the packed law evaluation (kept to avoid reallocation)
-  std::vector<int> batch_index_;
+  std::vector<int> batch_index_, batch_held_;
   std::vector<double> batch_hd_, batch_re_, batch_eps_, batch_a_, batch_ur_;
 
   // parsing and checking of the arguments
@@ -191,6 +229,13 @@ class FixNearbedDrag : public Fix {
   template <FluidSource F> int gather_inputs_for_fluid(int first, int last, ChunkChecks &checks);
   template <FluidSource F, BedSource B>
   int gather_inputs_for(int first, int last, ChunkChecks &checks);
+  //- The mask bits of the particles this fix acts on (the group, less the static particles once
+  //  they are the coupling's), as a test of atom->mask
+  bool acts_on(int mask) const
+  {
+    return (mask & groupbit) && (!static_to_coupling_ || (mask & moved_bit_));
+  }
+  void update_moved_bit();
   void update_bed_surface();
   void begin_run();
   void apply_drag(Pass pass);

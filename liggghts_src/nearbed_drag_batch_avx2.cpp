@@ -45,7 +45,13 @@ int correction_batch_avx2(Model m, int n, const double *h_over_d, const double *
     const __m256d hd_raw = _mm256_loadu_pd(h_over_d + i);
     // above hcut the free-particle law (an unclipped NaN h/D compares false: near-bed law)
     const __m256d far = _mm256_cmp_pd(hd_raw, splat(p.hcut), _CMP_GT_OQ);
-    const bool any_far = _mm256_movemask_pd(far) != 0;
+    const int far_lanes = _mm256_movemask_pd(far);
+    const bool any_far = far_lanes != 0;
+    if (far_lanes == 0xF) {
+      // all four above hcut: the free-particle law alone, the wall terms not evaluated
+      _mm256_storeu_pd(a + i, _mm256_add_pd(vexp(_mm256_mul_pd(viscous_exponent, log_base)), inertial));
+      continue;
+    }
     // clip to contact; max_pd returns its second operand for NaN, as clip_height does
     const __m256d hd = _mm256_max_pd(hd_raw, splat(kContactHeight));
     const __m256d wall = _mm256_add_pd(one, _mm256_div_pd(splat(kWallCoeff),
