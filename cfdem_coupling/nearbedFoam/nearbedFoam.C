@@ -171,6 +171,14 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
+        // couplingInterval adaptive: the coupling's next step, a whole number
+        // of DEM steps (not adjusted to the write times); set here, so that
+        // runTime.run() judges the end time with it
+        if (coupling.valid() && coupling->adaptive())
+        {
+            runTime.setDeltaT(coupling->nextDeltaT(), false);
+        }
+
         runTime.printExecutionTime(Info);
     }
 

@@ -1,10 +1,12 @@
 """A coupled run resumed from its written state (fluid time directories, the DEM restart written
 with them, the coupling's carry field) goes on as the uninterrupted run: particles and fluid agree
-to round-off (1e-10 of their scales after 10 more steps)."""
+to round-off (1e-10 of their scales after 10 more steps); also with static particles kept by the
+fluid side and the drag of buried particles held."""
 import os
 import re
 
 import numpy as np
+import pytest
 
 from nearbedlib import coupled_case as cc
 from test_conservation import BOX, D, NU, RHO_P
@@ -22,20 +24,35 @@ def apart(n=20, seed=5):
     return [tuple(p) for p in pts]
 
 
-def make(tmp_path, name, end):
+# the skips: particles 15-20 static (kept by the fluid side), the buried ones' drag held
+SKIPS = "model standard bed plane 0.003 buried 1 0.1 2"
+
+
+def make(tmp_path, name, end, skips=False):
     body = cc.particle_lines(apart(), D, RHO_P)
     after = ("dump d all custom 1 dump.particles id x y z vx vy vz omegax omegay omegaz\n"
              "dump_modify d sort id\n"
              'dump_modify d format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"\n')
-    return cc.make_case(tmp_path / name, box=BOX, cells=(4, 2, 4), nu=NU, end=end,
+    root = cc.make_case(tmp_path / name, box=BOX, cells=(4, 2, 4), nu=NU, end=end,
                         write_interval=0.01, dem_body=body, dem_after=after, restartable=True,
-                        contacts={"restitution": 0.1}, dem_dt=1e-5, decompose=(2, 1, 1))
+                        contacts={"restitution": 0.1}, dem_dt=1e-5, decompose=(2, 1, 1),
+                        **({"fix_args": SKIPS, "coupling": {"staticParticles": "cached"}}
+                           if skips else {}))
+    if skips:
+        path = os.path.join(root, "DEM", "in.coupled")
+        text = open(path).read().replace("fix integr all nve/sphere",
+                                         "group mobile id 1:14\nfix integr mobile nve/sphere")
+        open(path, "w").write(text)
+    return root
 
 
-def test_resumed_run_matches_uninterrupted(tmp_path):
-    whole = make(tmp_path, "whole", 0.02)
-    cc.run(whole, np_=2)
-    split = make(tmp_path, "split", 0.01)
+@pytest.mark.parametrize("skips", [False, True])
+def test_resumed_run_matches_uninterrupted(tmp_path, skips):
+    whole = make(tmp_path, "whole", 0.02, skips)
+    out = cc.run(whole, np_=2)
+    if skips:
+        assert "staticParticles      cached: 6 kept by the fluid side" in out.stdout
+    split = make(tmp_path, "split", 0.01, skips)
     cc.run(split, np_=2)
     control = os.path.join(split, "CFD", "system", "controlDict")
     text = open(control).read()

@@ -55,7 +55,7 @@ void Foam::voidFractionCrossing::findLayers()
     std::vector<double> mine;
     {
         std::vector<double> z(mesh.C().primitiveField().size());
-        forAll(z, c) z[c] = mesh.C()[c].z();
+        for (size_t c = 0; c < z.size(); ++c) z[c] = mesh.C()[c].z();
         std::sort(z.begin(), z.end());
         for (const double v : z)
         {

@@ -59,12 +59,15 @@ struct coupledParticles
         return 4.0/3.0*constant::mathematical::pi*pow3(radius[i]);
     }
 
-    void clear()
+    void clear() { truncate(0); }
+
+    //- Keep the first n particles
+    void truncate(const label n)
     {
-        tag.clear(); origin.clear(); index.clear(); position.clear();
-        velocity.clear(); radius.clear(); drag.clear(); dragCoeff.clear();
-        mass.clear();
-        cell.clear();
+        tag.setSize(n); origin.setSize(n); index.setSize(n);
+        position.setSize(n); velocity.setSize(n); radius.setSize(n);
+        drag.setSize(n); dragCoeff.setSize(n); mass.setSize(n);
+        cell.setSize(n);
     }
 };
 

@@ -81,6 +81,11 @@ public:
         bool fluidCoupled;
         bool bedCoupled;
         bool usesVoidFraction;
+        bool usesBed;
+        //- The fix reads the bed elevation (its law, or keyword buried)
+        bool needsBed;
+        //- none | plane | particles | coupled
+        std::string bedSource;
     };
 
 
@@ -176,6 +181,27 @@ public:
 
         //- Drag correction A of atom i at the last step
         double dragCorrection(int i) const;
+
+        //- Whether atom i is static: of the drag fix's group, moved by no
+        //  time-integration fix
+        bool isStatic(int i) const;
+
+        //- Whether atom i's drag is held (fix keyword buried)
+        bool dragHeld(int i) const;
+
+        //- From now on the drag fix leaves the static atoms to the coupling
+        void leaveStaticToCoupling();
+
+        //- The drag fix's drag of n particles at rest in the given inputs
+        //  (see FixNearbedDrag::coupled_drag): diameter, centre height z,
+        //  fluid velocity, velocity (3 each), eps and zbed (may be null);
+        //  gives the force (3 each) and the linear coefficient 3 pi mu D A
+        void dragOf
+        (
+            int n, const double* diameter, const double* z, const double* uf,
+            const double* v, const double* eps, const double* zbed,
+            double* force, double* coeff
+        );
 
         //- Length of the impulse window
         double impulseWindow() const;

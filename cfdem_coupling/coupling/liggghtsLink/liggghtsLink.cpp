@@ -297,6 +297,9 @@ liggghtsLink::fixInfo liggghtsLink::dragFix() const
     info.fluidCoupled = fix_->fluid_is_coupled();
     info.bedCoupled = fix_->bed_is_coupled();
     info.usesVoidFraction = fix_->uses_void_fraction();
+    info.usesBed = fix_->uses_bed();
+    info.needsBed = fix_->needs_bed();
+    info.bedSource = fix_->bed_source_name();
     return info;
 }
 
@@ -323,6 +326,28 @@ double liggghtsLink::impulse(int i, int d) const { return fix_->impulse(i, d); }
 double liggghtsLink::dragCorrection(int i) const
 {
     return fix_->array_atom[i][FixNearbedDrag::ACORR];
+}
+
+bool liggghtsLink::isStatic(int i) const { return fix_->is_static(i); }
+
+bool liggghtsLink::dragHeld(int i) const
+{
+    return fix_->array_atom[i][FixNearbedDrag::HELD] != 0.0;
+}
+
+void liggghtsLink::leaveStaticToCoupling()
+{
+    inDirectory([&]() { fix_->leave_static_to_coupling(); });
+}
+
+void liggghtsLink::dragOf
+(
+    int n, const double* diameter, const double* z, const double* uf,
+    const double* v, const double* eps, const double* zbed,
+    double* force, double* coeff
+)
+{
+    inDirectory([&]() { fix_->coupled_drag(n, diameter, z, uf, v, eps, zbed, force, coeff); });
 }
 
 double liggghtsLink::impulseWindow() const { return fix_->window_time(); }

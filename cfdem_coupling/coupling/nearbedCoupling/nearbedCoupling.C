@@ -23,7 +23,8 @@ const char* const kEntries[] =
     "voidFraction", "centreCoeffs", "dividedCoeffs", "interpolation",
     "pressureGradientForce", "bedElevation", "voidFractionCrossingCoeffs",
     "momentumSource", "ddtVoidfraction", "smoothingLength", "checkInterval",
-    "frozenFluid", "selfInducedVelocity", "demVariables"
+    "frozenFluid", "selfInducedVelocity", "demVariables", "allInputs",
+    "staticParticles", "couplingInterval", "adaptiveCoeffs"
 };
 
 // Documented limits of the printed checks
@@ -124,7 +125,22 @@ Foam::nearbedCoupling::nearbedCoupling
             "checkInterval", 0, [](label v) { return v >= 0; }
         )
     ),
+    allInputs_(dict_.getOrDefault<Switch>("allInputs", false)),
+    staticCached_(false),
+    adaptive_(false),
+    limitRelaxation_(0),
+    limitParticleCourant_(0),
+    limitFluidCourant_(0),
+    maxDeltaT_(0),
+    maxIncrease_(0),
+    nextDeltaT_(mesh.time().deltaTValue()),
     locator_(mesh),
+    offsetU_(-1),
+    offsetEps_(-1),
+    offsetZbed_(-1),
+    inputWidth_(0),
+    bedElevation_(nullptr),
+    weightedFrom_(0),
     demSteps_(0),
     dMax_(0),
     solidVolume_(mesh.nCells(), Zero),
@@ -169,6 +185,47 @@ Foam::nearbedCoupling::nearbedCoupling
     exchange_.reset(new particleExchange(mesh_, locator_));
     startDem();
 
+    {
+        const word interval
+        (
+            dict_.getOrDefault<word>("couplingInterval", "fixed")
+        );
+        if (interval != "fixed" && interval != "adaptive")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "entry 'couplingInterval': expected fixed | adaptive, got "
+                << interval << exit(FatalIOError);
+        }
+        adaptive_ = interval == "adaptive";
+        if (!adaptive_ && dict_.found("adaptiveCoeffs"))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "entry 'adaptiveCoeffs' is for couplingInterval adaptive"
+                << exit(FatalIOError);
+        }
+        const dictionary& c = dict_.subOrEmptyDict("adaptiveCoeffs");
+        const auto positive = [](scalar v) { return v > 0 && v < GREAT; };
+        limitRelaxation_ = c.getCheckOrDefault<scalar>("maxRelaxation", 0.5, positive);
+        limitParticleCourant_ =
+            c.getCheckOrDefault<scalar>("maxParticleCourant", 0.3, positive);
+        limitFluidCourant_ = c.getCheckOrDefault<scalar>("maxFluidCourant", 0.5, positive);
+        maxDeltaT_ = c.getCheckOrDefault<scalar>
+        (
+            "maxDeltaT", 100*dem_->timeStep(), positive
+        );
+        maxIncrease_ = c.getCheckOrDefault<scalar>
+        (
+            "maxIncrease", 1.2, [](scalar v) { return v >= 1 && v < GREAT; }
+        );
+        if (adaptive_ && maxDeltaT_ < dem_->timeStep()*(1 - 1e-9))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "entry 'adaptiveCoeffs' maxDeltaT " << g6(maxDeltaT_).c_str()
+                << " is below the DEM time step " << g6(dem_->timeStep()).c_str()
+                << exit(FatalIOError);
+        }
+    }
+
     // The drive and the DEM's gravity must agree
     vector g(Zero);
     {
@@ -210,6 +267,31 @@ Foam::nearbedCoupling::nearbedCoupling
             << "slope for a tilted channel" << exit(FatalError);
     }
 
+    // The static particles (the frozen bottom): exchanged by default, since
+    // cached leaves their drag columns in the DEM at zero (a particle held
+    // fixed to measure its drag reads them); with the fix's bed estimated
+    // from the particles only the DEM has that bed, so they stay exchanged
+    const bool bedOfParticles = fix_.bedSource == "particles";
+    const word statics
+    (
+        dict_.getOrDefault<word>("staticParticles", "exchanged")
+    );
+    if (statics != "exchanged" && statics != "cached")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "entry 'staticParticles': expected exchanged | cached, got "
+            << statics << exit(FatalIOError);
+    }
+    if (statics == "cached" && bedOfParticles)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "entry 'staticParticles' cached: fix " << fix_.id.c_str()
+            << " estimates the bed from the particles ('bed particles'), "
+            << "which the fluid side cannot evaluate: use staticParticles "
+            << "exchanged, or 'bed coupled'" << exit(FatalIOError);
+    }
+    staticCached_ = statics == "cached";
+
     voidFraction_ = voidFractionModel::New(dict_, locator_, exchange_());
     selectInputs(g, drive);
     source_ = momentumSourceModel::New(dict_, Ksl_, Us_, fExplicit_, fix_.rhoFluid);
@@ -220,7 +302,15 @@ Foam::nearbedCoupling::nearbedCoupling
         << ", fix " << fix_.id.c_str() << " model " << fix_.model.c_str()
         << ", rho_f " << fix_.rhoFluid << ", nu " << fix_.nu << nl
         << "    steps                dt_f " << runTime_.deltaTValue()
-        << " = " << demSteps_ << " DEM steps of " << dem_->timeStep() << nl
+        << " = " << demSteps_ << " DEM steps of " << dem_->timeStep();
+    if (adaptive_)
+    {
+        Info<< ", adaptive: relaxation <= " << limitRelaxation_
+            << ", particle Courant <= " << limitParticleCourant_
+            << ", fluid Courant <= " << limitFluidCourant_ << ", dt_f <= "
+            << maxDeltaT_ << ", growth <= " << maxIncrease_ << " per step";
+    }
+    Info<< nl
         << "    voidFraction         ";
     voidFraction_->describe(Info);
     Info<< ", min " << voidfractionMin_;
@@ -235,18 +325,35 @@ Foam::nearbedCoupling::nearbedCoupling
                             : ", self-induced velocity kept") << nl
         << "    to the particles    ";
     for (const particleInput& in : inputs_) Info<< ' ' << in.property();
-    Info<< nl;
-    if (fix_.bedCoupled)
+    Info<< (allInputs_ ? " (allInputs)" : " (those the fix reads)") << nl;
+    if (bedElevation_)
     {
         Info<< "    bedElevation         ";
-        static_cast<const bedElevationModel&>(inputs_.last()).describe(Info);
+        bedElevation_->describe(Info);
         Info<< nl;
     }
     Info<< "    momentumSource       " << source_->name() << nl
         << "    gravity (DEM)        " << g << ", drive " << f << nl << endl;
 
-    // The void fraction of the particles as they are
+    // The void fraction of the particles as they are; the static ones first,
+    // once, and left to the fluid side from now on
+    if (staticCached_)
+    {
+        dem_->leaveStaticToCoupling();
+        exchange_->gatherStatic(particles_);
+    }
     exchange_->gather(particles_);
+    {
+        label nStatic = exchange_->nStatic();
+        reduce(nStatic, sumOp<label>());
+        Info<< "    staticParticles      "
+            << (staticCached_ ? "cached: " : "exchanged") ;
+        if (staticCached_)
+        {
+            Info<< nStatic << " kept by the fluid side";
+        }
+        Info<< nl;
+    }
     forAll(particles_.radius, i) dMax_ = max(dMax_, 2*particles_.radius[i]);
     reduce(dMax_, maxOp<scalar>());
     deposit();
@@ -497,7 +604,12 @@ void Foam::nearbedCoupling::selectInputs
             U_, interpolation_(), selfCorrection_, fix_.rhoFluid*fix_.nu
         )
     );
-    inputs_.append(new particleVoidFraction(voidfraction_, interpolation_()));
+    // What the fix's law does not read is not sent (its property keeps its
+    // default, 1 for the void fraction), unless allInputs
+    if (allInputs_ || fix_.usesVoidFraction)
+    {
+        inputs_.append(new particleVoidFraction(voidfraction_, interpolation_()));
+    }
     if (dict_.getOrDefault<Switch>("pressureGradientForce", true))
     {
         inputs_.append
@@ -514,12 +626,19 @@ void Foam::nearbedCoupling::selectInputs
             << "pressureGradientForce off: the particles feel neither "
             << "buoyancy nor the fluid's pressure gradient" << endl;
     }
-    if (fix_.bedCoupled)
+    if (fix_.bedCoupled && (allInputs_ || fix_.needsBed))
     {
-        inputs_.append
-        (
-            bedElevationModel::New(dict_, voidfraction_, exchange_()).ptr()
-        );
+        bedElevationModel* bed =
+            bedElevationModel::New(dict_, voidfraction_, exchange_()).ptr();
+        inputs_.append(bed);
+        bedElevation_ = bed;
+    }
+    else if (fix_.bedCoupled && dict_.found("bedElevation"))
+    {
+        WarningInFunction
+            << "entry 'bedElevation': fix " << fix_.id.c_str() << " (model "
+            << fix_.model.c_str() << ") reads no bed elevation: not evaluated "
+            << "(allInputs yes evaluates and sends it)" << endl;
     }
 
     handles_.setSize(inputs_.size());
@@ -535,6 +654,58 @@ void Foam::nearbedCoupling::selectInputs
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
         widths_[k] = inputs_[k].width();
+        const word name(inputs_[k].property());
+        if (name == "nearbed_uf") offsetU_ = inputWidth_;
+        else if (name == "nearbed_voidfraction") offsetEps_ = inputWidth_;
+        else if (name == "nearbed_zbed") offsetZbed_ = inputWidth_;
+        inputWidth_ += widths_[k];
+    }
+}
+
+
+void Foam::nearbedCoupling::staticDrag(const scalarList& values)
+{
+    const label n = exchange_->nStatic();
+    if (!n) return;
+    std::vector<double> d(n), z(n), uf(3*n), v(3*n), eps(n), zbed(n), F(3*n), c(n);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar* row = &values[inputWidth_*i];
+        d[i] = 2*particles_.radius[i];
+        z[i] = particles_.position[i].z();
+        for (int k = 0; k < 3; ++k)
+        {
+            uf[3*i + k] = row[offsetU_ + k];
+            v[3*i + k] = particles_.velocity[i][k];
+        }
+        eps[i] = offsetEps_ >= 0 ? row[offsetEps_] : 1;
+        zbed[i] = offsetZbed_ >= 0 ? row[offsetZbed_] : 0;
+    }
+    dem_->dragOf
+    (
+        n, d.data(), z.data(), uf.data(), v.data(),
+        offsetEps_ >= 0 ? eps.data() : nullptr,
+        offsetZbed_ >= 0 ? zbed.data() : nullptr,
+        F.data(), c.data()
+    );
+    std::string bad;
+    for (label i = 0; i < n; ++i)
+    {
+        const vector f(F[3*i], F[3*i + 1], F[3*i + 2]);
+        if (!std::isfinite(f.x() + f.y() + f.z() + c[i]) && bad.size() < 2000)
+        {
+            bad += " " + std::to_string(particles_.tag[i]) + " at "
+                + g6(particles_.position[i]) + " (u_f " + g6(vector(uf[3*i],
+                uf[3*i + 1], uf[3*i + 2])) + ", eps " + g6(eps[i]) + ")";
+        }
+        particles_.drag[i] = f;
+        particles_.dragCoeff[i] = c[i];
+    }
+    if (!bad.empty())
+    {
+        FatalErrorInFunction
+            << "The drag of static particles (staticParticles cached) is not "
+            << "finite: atoms" << bad.c_str() << abort(FatalError);
     }
 }
 
@@ -547,10 +718,22 @@ void Foam::nearbedCoupling::deposit()
     solidMomentum_ = Zero;
 
     nearbed::sparseExchange::buffers send;
-    voidFractionModel::parts parts;
+    voidFractionModel::parts moving;
+    // the static particles' parts, split once
+    const label nStatic = exchange_->nStatic();
+    if (staticParts_.size() != nStatic)
+    {
+        staticParts_.setSize(nStatic);
+        for (label i = 0; i < nStatic; ++i)
+        {
+            voidFraction_->split(particles_, i, staticParts_[i]);
+        }
+    }
     forAll(particles_.tag, i)
     {
-        voidFraction_->split(particles_, i, parts);
+        if (i >= nStatic) voidFraction_->split(particles_, i, moving);
+        const voidFractionModel::parts& parts =
+            i < nStatic ? staticParts_[i] : moving;
         const scalar V = particles_.volume(i);
         const vector& F = particles_.drag[i];
         const scalar b = particles_.dragCoeff[i];
@@ -829,7 +1012,8 @@ void Foam::nearbedCoupling::setVoidFraction()
 
 void Foam::nearbedCoupling::toParticles()
 {
-    interpolation_->update(particles_);
+    interpolation_->update(particles_, weightedFrom_);
+    weightedFrom_ = exchange_->nStatic();
     label width = 0;
     forAll(inputs_, k)
     {
@@ -846,6 +1030,7 @@ void Foam::nearbedCoupling::toParticles()
             offset += widths_[k];
         }
     }
+    staticDrag(values);
     exchange_->scatter(particles_, values, handles_, widths_);
 }
 
@@ -935,9 +1120,46 @@ void Foam::nearbedCoupling::printChecks()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
+{
+    // Each number grows with dt_f: the largest step that keeps them all
+    // within their limits, growing by maxIncrease at most, in whole DEM steps
+    const scalar dt = runTime_.deltaTValue();
+    scalar target = min(maxDeltaT_, maxIncrease_*dt);
+    const auto keep = [&](const scalar number, const scalar limit)
+    {
+        if (number > 0) target = min(target, dt*limit/number);
+    };
+    keep(stepRelaxation_, limitRelaxation_);
+    keep(stepParticleCourant_, limitParticleCourant_);
+    keep(fluidCourant, limitFluidCourant_);
+    const scalar dtd = dem_->timeStep();
+    label steps = max(label(1), label(std::floor(target/dtd*(1 + 1e-12))));
+    // no step past the end time
+    const scalar left = runTime_.endTime().value() - runTime_.value();
+    if (left > 0)
+    {
+        steps = max(label(1), min(steps, label(std::ceil(left/dtd*(1 - 1e-12)))));
+    }
+    nextDeltaT_ = steps*dtd;
+}
+
+
 void Foam::nearbedCoupling::evolve()
 {
     const scalar dt = runTime_.deltaTValue();
+    if (adaptive_)
+    {
+        const label steps = label(std::round(dt/dem_->timeStep()));
+        if (steps < 1 || mag(steps*dem_->timeStep() - dt) > 1e-9*dt)
+        {
+            FatalErrorInFunction
+                << "couplingInterval adaptive: the fluid step " << g6(dt).c_str()
+                << " is not a whole number of DEM steps: it was changed "
+                << "outside the coupling" << exit(FatalError);
+        }
+        demSteps_ = steps;
+    }
     exchange_->resetBytes();
 
     const scalar t0 = clock_.elapsedTime();
@@ -1014,6 +1236,7 @@ void Foam::nearbedCoupling::afterFluid()
     );
     const scalar fluidCourant = gMax(co);
     maxFluidCourant_ = max(maxFluidCourant_, fluidCourant);
+    if (adaptive_) adaptDeltaT(fluidCourant);
 
     // Largest and (negated) smallest over the ranks, in one reduction
     const double mine[5] =

@@ -89,6 +89,23 @@ class nearbedCoupling
         //- Print the checks every this many coupling steps (0: at writes)
         label checkInterval_;
 
+        //- Send every input, not only those the fix's model reads
+        bool allInputs_;
+
+        //- Static particles (moved by no time integration) kept by the fluid
+        //  side (staticParticles cached): gathered and split into cells
+        //  once, their drag evaluated here, not exchanged
+        bool staticCached_;
+
+        //- couplingInterval adaptive: the fluid step (a whole number of DEM
+        //  steps) follows the limits of adaptiveCoeffs
+        bool adaptive_;
+        scalar limitRelaxation_, limitParticleCourant_, limitFluidCourant_;
+        scalar maxDeltaT_, maxIncrease_;
+
+        //- The fluid step of the next coupling step
+        scalar nextDeltaT_;
+
         particleLocator locator_;
         autoPtr<particleExchange> exchange_;
         autoPtr<nearbed::liggghtsLink> dem_;
@@ -99,6 +116,17 @@ class nearbedCoupling
         PtrList<particleInput> inputs_;
         labelList handles_;
         labelList widths_;
+
+        //- Offsets of U, voidfraction and the bed elevation in a particle's
+        //  row of input values (-1: not sent), and the row's width
+        label offsetU_, offsetEps_, offsetZbed_, inputWidth_;
+
+        //- The bed elevation model, if it is an input
+        const bedElevationModel* bedElevation_;
+
+        //- Particles before this one keep their interpolation weights
+        //  (the static ones, once weighted)
+        label weightedFrom_;
         autoPtr<momentumSourceModel> source_;
 
         coupledParticles particles_;
@@ -114,6 +142,10 @@ class nearbedCoupling
         vectorField drag_;
         scalarField dragCoeff_;
         vectorField solidMomentum_;
+
+        //- The parts of the static particles (the first nStatic of
+        //  particles_), split once
+        List<voidFractionModel::parts> staticParts_;
 
         // Diagnostics since the last print
         label stepsSincePrint_;
@@ -156,6 +188,14 @@ class nearbedCoupling
 
         //- Parts of every particle into the cell sums (remote parts sent)
         void deposit();
+
+        //- The drag of the static particles from this step's inputs (the
+        //  drag fix's law, as if the DEM had evaluated it)
+        void staticDrag(const scalarList& values);
+
+        //- couplingInterval adaptive: the next fluid step from this step's
+        //  relaxation and Courant numbers
+        void adaptDeltaT(const scalar fluidCourant);
 
         //- Move solid volume above 1 - voidfractionMin to neighbours
         void limitSolidFraction();
@@ -212,6 +252,11 @@ public:
     //- Step 4, after the fluid step; also writes the DEM restart and
     //  prints the checks at write times
     void afterFluid();
+
+    //- couplingInterval adaptive: the fluid step of the next step, to be
+    //  set before the time is advanced
+    bool adaptive() const { return adaptive_; }
+    scalar nextDeltaT() const { return nextDeltaT_; }
 
     //- Whether the fluid is to be advanced (entry frozenFluid)
     bool fluidFrozen() const { return frozenFluid_; }

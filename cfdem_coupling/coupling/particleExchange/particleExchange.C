@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <set>
 
 namespace
@@ -31,6 +32,22 @@ std::uint64_t mixId(std::uint64_t x)
     x = (x ^ (x >> 30))*0xbf58476d1ce4e5b9ULL;
     x = (x ^ (x >> 27))*0x94d049bb133111ebULL;
     return x ^ (x >> 31);
+}
+
+// A static atom's id, position and velocity, bit for bit, mixed into one word
+std::uint64_t mixState(const int tag, const double x[3], const double v[3])
+{
+    std::uint64_t h = mixId(std::uint64_t(tag));
+    for (const double* a : {x, v})
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            std::uint64_t bits;
+            std::memcpy(&bits, &a[d], sizeof(bits));
+            h = mixId(h ^ bits);
+        }
+    }
+    return h;
 }
 
 std::string pointText(const double p[3])
@@ -64,7 +81,11 @@ Foam::particleExchange::particleExchange
     comm_(duplicateWorld()),
     exchange_(comm_, kExchangeTag),
     domain_(),
-    periodic_(false)
+    periodic_(false),
+    nStatic_(0),
+    staticKept_(false),
+    staticCount_(0),
+    staticHash_(0)
 {
     setDomain();
 }
@@ -221,7 +242,7 @@ void Foam::particleExchange::setDomain()
             latticeRank_[k] = r;
         }
     }
-    if (overlap || findIndex(latticeRank_, -1) >= 0)
+    if (overlap || latticeRank_.found(-1))
     {
         FatalErrorInFunction
             << "The processor boxes of the fluid mesh "
@@ -351,15 +372,29 @@ Foam::label Foam::particleExchange::owner(const point& p) const
 void Foam::particleExchange::checkIdSets
 (
     const DynamicList<label>& demTags,
-    const coupledParticles& particles
+    const coupledParticles& particles,
+    const label from,
+    const std::uint64_t staticLocal[2]
 ) const
 {
-    std::uint64_t local[4] = {std::uint64_t(demTags.size()), 0,
-                              std::uint64_t(particles.size()), 0};
+    std::uint64_t local[6] = {std::uint64_t(demTags.size()), 0,
+                              std::uint64_t(particles.size() - from), 0,
+                              staticLocal[0], staticLocal[1]};
     for (const label t : demTags) local[1] += mixId(t);
-    for (const label t : particles.tag) local[3] += mixId(t);
-    std::uint64_t total[4];
-    MPI_Allreduce(local, total, 4, MPI_UINT64_T, MPI_SUM, comm_);
+    for (label i = from; i < particles.size(); ++i) local[3] += mixId(particles.tag[i]);
+    std::uint64_t total[6];
+    MPI_Allreduce(local, total, 6, MPI_UINT64_T, MPI_SUM, comm_);
+    if (staticKept_ && (total[4] != staticCount_ || total[5] != staticHash_))
+    {
+        FatalErrorInFunction
+            << "The static particles of the DEM (of the drag fix's group, moved by "
+            << "no time-integration fix) are not those kept since the start: "
+            << label(total[4]) << " now, " << label(staticCount_) << " then"
+            << (total[4] == staticCount_ ? ", with other ids, positions or velocities" : "")
+            << ": a command or fix moved, created or deleted them; with "
+            << "staticParticles exchanged the coupling gathers them every step"
+            << exit(FatalError);
+    }
     if (total[0] == total[2] && total[1] == total[3]) return;
 
     // Which ids differ: gathered to the master, only on this error path
@@ -384,8 +419,10 @@ void Foam::particleExchange::checkIdSets
         );
         return std::multiset<int>(out.begin(), out.end());
     };
+    DynamicList<label> locatedTags;
+    for (label i = from; i < particles.size(); ++i) locatedTags.append(particles.tag[i]);
     const std::multiset<int> held = gatherTags(demTags);
-    const std::multiset<int> located = gatherTags(particles.tag);
+    const std::multiset<int> located = gatherTags(locatedTags);
     if (me == 0)
     {
         std::vector<int> missing, extra;
@@ -418,21 +455,39 @@ void Foam::particleExchange::checkIdSets
 }
 
 
-void Foam::particleExchange::gather(coupledParticles& particles)
+Foam::DynamicList<Foam::label> Foam::particleExchange::send
+(
+    coupledParticles& particles,
+    const bool staticOnes,
+    std::uint64_t staticLocal[2]
+)
 {
     const nearbed::liggghtsLink::fixInfo fix = dem_->dragFix();
     const scalar stokes = 3*constant::mathematical::pi*fix.rhoFluid*fix.nu;
     const scalar window = dem_->impulseWindow();
     const scalar perWindow = window > 0 ? 1/window : 0;
 
-    // DEM side: every coupled atom to the rank that owns its centre
-    nearbed::sparseExchange::buffers send;
+    // DEM side: every coupled atom (of the kind asked for) to the rank that
+    // owns its centre; static atoms kept by the fluid side are only counted
+    // and hashed
+    nearbed::sparseExchange::buffers sendBufs;
     DynamicList<label> demTags;
     std::string outside;
+    staticLocal[0] = staticLocal[1] = 0;
     const int n = dem_->nLocal();
     for (int i = 0; i < n; ++i)
     {
         if (!dem_->coupled(i)) continue;
+        if (staticKept_ || staticOnes)
+        {
+            const bool isStatic = dem_->isStatic(i);
+            if (isStatic)
+            {
+                ++staticLocal[0];
+                staticLocal[1] += mixState(dem_->tag(i), dem_->position(i), dem_->velocity(i));
+            }
+            if (isStatic != staticOnes) continue;
+        }
         const double* x = dem_->position(i);
         const point p = wrap(point(x[0], x[1], x[2]));
         const label r = owner(p);
@@ -445,7 +500,7 @@ void Foam::particleExchange::gather(coupledParticles& particles)
         }
         const double* v = dem_->velocity(i);
         const double rad = dem_->radius(i);
-        std::vector<double>& b = send[r];
+        std::vector<double>& b = sendBufs[r];
         const double rec[kGatherWidth] =
         {
             double(dem_->tag(i)), double(i), p[0], p[1], p[2], v[0], v[1], v[2],
@@ -455,17 +510,15 @@ void Foam::particleExchange::gather(coupledParticles& particles)
         };
         b.insert(b.end(), rec, rec + kGatherWidth);
     }
-    dem_->resetImpulse();
     stopIfAny
     (
         outside,
         "Particles outside the fluid domain (they left it through a wall):"
     );
 
-    nearbed::sparseExchange::buffers recv = exchange_.exchange(send);
+    nearbed::sparseExchange::buffers recv = exchange_.exchange(sendBufs);
 
     // Fluid side: locate
-    particles.clear();
     std::string unlocated;
     for (const auto& from : recv)
     {
@@ -501,16 +554,44 @@ void Foam::particleExchange::gather(coupledParticles& particles)
         unlocated,
         "Particles in a processor's box but in none of its cells:"
     );
+    return demTags;
+}
+
+
+void Foam::particleExchange::gather(coupledParticles& particles)
+{
+    particles.truncate(nStatic_);
+    std::uint64_t staticLocal[2];
+    const DynamicList<label> demTags = send(particles, false, staticLocal);
+    dem_->resetImpulse();
 
     // the seeds of the next step: assigned in place; the ids of particles
     // that moved to other ranks are dropped when they outnumber the present
-    if (lastCell_.size() > 2*size_t(particles.size()) + 64) lastCell_.clear();
-    forAll(particles.tag, i)
+    const label moving = particles.size() - nStatic_;
+    if (lastCell_.size() > 2*size_t(moving) + 64) lastCell_.clear();
+    for (label i = nStatic_; i < particles.size(); ++i)
     {
         lastCell_[particles.tag[i]] = particles.cell[i];
     }
 
-    checkIdSets(demTags, particles);
+    checkIdSets(demTags, particles, nStatic_, staticLocal);
+}
+
+
+void Foam::particleExchange::gatherStatic(coupledParticles& particles)
+{
+    particles.clear();
+    nStatic_ = 0;
+    staticKept_ = false;
+    std::uint64_t staticLocal[2];
+    const DynamicList<label> demTags = send(particles, true, staticLocal);
+    checkIdSets(demTags, particles, 0, staticLocal);
+    std::uint64_t total[2];
+    MPI_Allreduce(staticLocal, total, 2, MPI_UINT64_T, MPI_SUM, comm_);
+    staticCount_ = total[0];
+    staticHash_ = total[1];
+    nStatic_ = particles.size();
+    staticKept_ = true;
 }
 
 
@@ -524,7 +605,7 @@ void Foam::particleExchange::scatter
 {
     const label width = sum(widths);
     nearbed::sparseExchange::buffers send;
-    forAll(particles.tag, i)
+    for (label i = nStatic_; i < particles.size(); ++i)
     {
         std::vector<double>& b = send[particles.origin[i]];
         b.push_back(particles.index[i]);

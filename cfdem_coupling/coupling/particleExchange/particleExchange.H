@@ -27,6 +27,12 @@ Description
     checked against the set the DEM holds (counts and a hash of the ids,
     one reduction); if they differ, the run stops naming the ids.
 
+    Static particles (of the drag fix's group, moved by no time-integration
+    fix) can be gathered once (gatherStatic) and kept by the fluid side as
+    the first entries of its particles; the per-step gather then leaves them
+    out, and checks in the same reduction that their count and a hash of
+    their ids, positions and velocities are those of the first gather.
+
 SourceFiles
     particleExchange.C
 
@@ -42,6 +48,7 @@ SourceFiles
 #include "liggghtsLink.H"
 #include "sparseExchange.H"
 
+#include <cstdint>
 #include <unordered_map>
 
 namespace Foam
@@ -83,6 +90,14 @@ class particleExchange
         //- Particles the fluid side could not place in its cells (stop)
         DynamicList<label> unlocated_;
 
+        //- Static particles kept by the fluid side (gatherStatic): how many
+        //  on this rank (the first entries of the particles), and in all with
+        //  the hash of their ids, positions and velocities
+        label nStatic_;
+        bool staticKept_;
+        std::uint64_t staticCount_;
+        std::uint64_t staticHash_;
+
 
     // Private Member Functions
 
@@ -93,12 +108,26 @@ class particleExchange
         //  most); does nothing if every rank's list is empty
         void stopIfAny(const std::string& local, const std::string& title) const;
 
-        //- Compare the atom ids the DEM holds with those located here
+        //- Compare the atom ids the DEM holds with those located here (from
+        //  entry 'from' on), and, with static particles kept, the count and
+        //  hash of the DEM's static particles with those of gatherStatic
         void checkIdSets
         (
             const DynamicList<label>& demTags,
-            const coupledParticles& particles
+            const coupledParticles& particles,
+            const label from,
+            const std::uint64_t staticLocal[2]
         ) const;
+
+        //- The DEM's atoms to the fluid side: those of the fix's group
+        //  that are static (or not), located and appended to particles;
+        //  returns the tags sent
+        DynamicList<label> send
+        (
+            coupledParticles& particles,
+            const bool staticOnes,
+            std::uint64_t staticLocal[2]
+        );
 
 
 public:
@@ -149,10 +178,20 @@ public:
 
         //- DEM to fluid: the coupled atoms with their mean drag over the
         //  impulse window, to the ranks that own their centres, located
+        //  (after the static particles, if they are kept)
         void gather(coupledParticles& particles);
 
+        //- DEM to fluid, once: the static particles alone, which become the
+        //  first entries of particles and are kept (left out of gather and
+        //  scatter from then on)
+        void gatherStatic(coupledParticles& particles);
+
+        //- The static particles kept on this rank (the first entries)
+        label nStatic() const { return nStatic_; }
+
         //- Fluid to DEM: values[width*i ...] of particle i to its atom
-        //  (setProperty of the given handles and widths, in order)
+        //  (setProperty of the given handles and widths, in order), for the
+        //  particles after the static ones
         void scatter
         (
             const coupledParticles& particles,

@@ -38,7 +38,7 @@ void Foam::particleInterpolation::setPointWeights()
     {
         const fvPatch& fp = mesh_.boundary()[patchi];
         if (fp.coupled() || isA<emptyFvPatch>(fp)) continue;
-        const vectorField& cf = fp.patch().faceCentres();
+        const vectorField& cf = fp.Cf();
         forAll(fp.patch(), k)
         {
             for (const label p : fp.patch()[k])
@@ -65,7 +65,7 @@ void Foam::particleInterpolation::setPointWeights()
     {
         const fvPatch& fp = mesh_.boundary()[patchi];
         if (fp.coupled() || isA<emptyFvPatch>(fp)) continue;
-        const vectorField& cf = fp.patch().faceCentres();
+        const vectorField& cf = fp.Cf();
         forAll(fp.patch(), k)
         {
             for (const label p : fp.patch()[k])
@@ -105,7 +105,11 @@ void Foam::particleInterpolation::setPointWeights()
 }
 
 
-void Foam::particleInterpolation::update(const coupledParticles& particles)
+void Foam::particleInterpolation::update
+(
+    const coupledParticles& particles,
+    const label from
+)
 {
     if (!cellPoint_) return;
 
@@ -119,7 +123,7 @@ void Foam::particleInterpolation::update(const coupledParticles& particles)
     const vectorField& cc = mesh_.cellCentres();
     const vectorField& fc = mesh_.faceCentres();
 
-    for (label i = 0; i < n; ++i)
+    for (label i = from; i < n; ++i)
     {
         const label c = particles.cell[i];
         const point& x = particles.position[i];

@@ -74,8 +74,10 @@ public:
 
     bool usesPoints() const { return cellPoint_; }
 
-    //- Weights for every particle (once per coupling step)
-    void update(const coupledParticles& particles);
+    //- Weights for every particle (once per coupling step), from particle
+    //  'from' on: those before keep the weights of an earlier update (the
+    //  static particles, whose positions do not change)
+    void update(const coupledParticles& particles, const label from = 0);
 
     //- Point values of a cell field (for cellPoint)
     template<class Type>
