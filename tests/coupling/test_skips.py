@@ -9,6 +9,7 @@ what a scene does not need"), each against the path that does everything:
 - fix keyword buried in the coupling: balances closed and rank count irrelevant.
 """
 import os
+import re
 
 import numpy as np
 import pytest
@@ -29,7 +30,8 @@ def positions(seed=3, n=24):
     return pts
 
 
-def case(tmp_path, name, fix_args, coupling, nprocs=1, end=0.02, statics=True, dem_after=""):
+def case(tmp_path, name, fix_args, coupling, nprocs=1, end=0.02, statics=True, dem_after="",
+         write_times=None):
     """Particles 1..20 integrated, the rest static (when statics); a flow along x."""
     pts = positions()
     body = cc.particle_lines(pts, D, RHO_P)
@@ -38,6 +40,10 @@ def case(tmp_path, name, fix_args, coupling, nprocs=1, end=0.02, statics=True, d
     root = cc.make_case(tmp_path / name, box=BOX, cells=(4, 2, 4), nu=NU, end=end,
                         dem_body=body, coupling=coupling, decompose=(nprocs, 1, 1),
                         fix_args=fix_args, u0="uniform (0.02 0 0)", dem_after=dem_after)
+    if write_times:
+        path = tmp_path / name / "CFD" / "system" / "controlDict"
+        text = re.sub(r"writeControl .*;", "writeControl runTime;", path.read_text())
+        path.write_text(re.sub(r"writeInterval .*;", f"writeInterval {write_times!r};", text))
     if statics:
         path = tmp_path / name / "DEM" / "in.coupled"
         path.write_text(path.read_text().replace(
@@ -148,7 +154,8 @@ def test_adaptive_interval_stays_within_its_limits(tmp_path):
     coeffs = "{ maxRelaxation 0.5; maxParticleCourant 0.3; maxFluidCourant 0.5; " \
              "maxDeltaT 2e-3; maxIncrease 1.5; }"
     root, out, n = case(tmp_path, "adaptive", A2, {"couplingInterval": "adaptive",
-                                                   "adaptiveCoeffs": coeffs}, end=0.03)
+                                                   "adaptiveCoeffs": coeffs}, end=0.03,
+                        write_times=0.01)
     assert "adaptive: relaxation <= 0.5" in out.stdout
     # the controlDict's deltaT 1e-3 is the first step; the DEM's is 1e-4
     rec, _ = balances(root, n)
@@ -162,6 +169,10 @@ def test_adaptive_interval_stays_within_its_limits(tmp_path):
     assert np.all(rec["relaxation"][1:] <= 0.5 * 1.05), rec["relaxation"]
     assert np.all(rec["particle_Co"][1:] <= 0.3 * 1.05)
     assert abs(t[-1] - 0.03) < 1e-9
+    # writeControl runTime: the steps land on the write times, written there and only there
+    written = sorted(float(d) for d in os.listdir(os.path.join(root, "CFD"))
+                     if d[0].isdigit() and d != "0")
+    assert np.allclose(written, [0.01, 0.02, 0.03], rtol=0, atol=1e-12), written
     # it did adapt: the relaxation number limits the step below maxDeltaT
     assert len(set(np.round(steps[1:]).astype(int))) > 1 or rec["relaxation"].max() > 0.4
 

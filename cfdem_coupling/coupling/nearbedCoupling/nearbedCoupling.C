@@ -134,6 +134,8 @@ Foam::nearbedCoupling::nearbedCoupling
     maxDeltaT_(0),
     maxIncrease_(0),
     nextDeltaT_(mesh.time().deltaTValue()),
+    writeAtTimes_(false),
+    writeInterval_(0),
     locator_(mesh),
     offsetU_(-1),
     offsetEps_(-1),
@@ -217,6 +219,16 @@ Foam::nearbedCoupling::nearbedCoupling
         (
             "maxIncrease", 1.2, [](scalar v) { return v >= 1 && v < GREAT; }
         );
+        const word writeControl
+        (
+            runTime_.controlDict().getOrDefault<word>("writeControl", "timeStep")
+        );
+        writeAtTimes_ =
+            writeControl == "runTime" || writeControl == "adjustableRunTime";
+        if (writeAtTimes_)
+        {
+            writeInterval_ = runTime_.controlDict().get<scalar>("writeInterval");
+        }
         if (adaptive_ && maxDeltaT_ < dem_->timeStep()*(1 - 1e-9))
         {
             FatalIOErrorInFunction(dict_)
@@ -1135,11 +1147,25 @@ void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
     keep(fluidCourant, limitFluidCourant_);
     const scalar dtd = dem_->timeStep();
     label steps = max(label(1), label(std::floor(target/dtd*(1 + 1e-12))));
-    // no step past the end time
-    const scalar left = runTime_.endTime().value() - runTime_.value();
-    if (left > 0)
+
+    // Land on the end time and the write times: no step past them, and the
+    // one before no longer than twice the rest, so that neither Time::run()
+    // nor the write index (both judge within half a step) stops or writes
+    // a step early
+    const scalar t = runTime_.value();
+    const auto land = [&](const scalar at)
     {
-        steps = max(label(1), min(steps, label(std::ceil(left/dtd*(1 - 1e-12)))));
+        const label rest = label(std::round((at - t)/dtd));
+        if (rest < 1) return;
+        if (rest <= steps) steps = rest;
+        else if (rest < 2*steps) steps = max(label(1), rest/2);
+    };
+    land(runTime_.endTime().value());
+    if (writeAtTimes_ && writeInterval_ > 0)
+    {
+        const scalar t0 = runTime_.startTime().value();
+        const scalar k = std::floor((t - t0)/writeInterval_ + 1e-9) + 1;
+        land(t0 + k*writeInterval_);
     }
     nextDeltaT_ = steps*dtd;
 }

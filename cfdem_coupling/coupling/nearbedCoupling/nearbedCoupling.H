@@ -106,6 +106,11 @@ class nearbedCoupling
         //- The fluid step of the next coupling step
         scalar nextDeltaT_;
 
+        //- Write times the adaptive steps land on (writeControl runTime or
+        //  adjustableRunTime), every writeInterval_ from the start
+        bool writeAtTimes_;
+        scalar writeInterval_;
+
         particleLocator locator_;
         autoPtr<particleExchange> exchange_;
         autoPtr<nearbed::liggghtsLink> dem_;
