@@ -216,30 +216,47 @@ def report(path, plot):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    fig, ax = plt.subplots(figsize=(7, 5))
+    # left: linear axes, where the threshold shows; right: log axes, the growth above it
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
     ga = rows[0]["Ga"]
     theta = np.linspace(0.04, 0.8, 400)
-    for law in bedload_laws.LAWS.values():
-        phi = law.function(theta) * ga
-        ok = phi > 0
-        ax.plot(theta[ok], phi[ok], lw=1.0, ls="--", label=law.label)
+    floor = 1e-4                   # log panel: points below it drawn on it as open triangles
     series = {}
     for r in rows:
         series.setdefault((r["model"], r["bottom"], r["flow"]), []).append(r)
-    for (model, bottom, flow), rs in sorted(series.items()):
-        rs.sort(key=lambda r: r["Theta"])
-        th = [r["Theta"] for r in rs]
-        phi = [max(r["Phi"], 1e-9) for r in rs]
-        ax.plot(th, phi, marker="o" if flow == "open" else "s",
-                ls="-" if bottom == "rough" else ":", label=f"{model}, {bottom}, {flow}")
-    ax.axvline(bedload_laws.THETA_C_FRESH, color="0.6", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_ylim(1e-9, None)
-    ax.set_xlabel(r"Shields number $\Theta$ (force balance at the bed surface)")
-    ax.set_ylabel(r"Einstein number $\Phi = q / \sqrt{(s-1) g D^3}$ (1e-9: no motion)")
-    ax.set_title(f"cases/bedload, Ga = {ga:.2f}: transport against Shields number", fontsize=9)
-    ax.legend(fontsize=7, loc="lower right")
+    for ax, log in zip(axes, (False, True)):
+        for law, ls in zip(bedload_laws.LAWS.values(), ("--", "-.", ":")):
+            phi = law.function(theta) * ga
+            ok = phi > 0
+            ax.plot(theta[ok], phi[ok], lw=1.2, ls=ls, color="k", label=law.label)
+        for k, ((model, bottom, flow), rs) in enumerate(sorted(series.items())):
+            rs.sort(key=lambda r: r["Theta"])
+            th = np.array([r["Theta"] for r in rs])
+            phi = np.array([r["Phi"] for r in rs])
+            color = f"C{k % 10}"
+            marker = "o" if flow == "open" else "s"
+            ls = "-" if bottom == "rough" else ":"
+            if log:
+                up = phi >= floor
+                ax.plot(th[up], phi[up], marker=marker, ls=ls, color=color,
+                        label=f"{model}, {bottom}, {flow}")
+                ax.plot(th[~up], np.full((~up).sum(), floor), marker="v", ls="none",
+                        color=color, mfc="none")
+            else:
+                ax.plot(th, phi, marker=marker, ls=ls, color=color,
+                        label=f"{model}, {bottom}, {flow}")
+        ax.axvline(bedload_laws.THETA_C_FRESH, color="0.6", lw=0.8)
+        ax.set_xlabel(r"Shields number $\Theta$ (force balance at the bed surface)")
+    axes[0].set_xlim(0, 0.55)
+    axes[0].set_ylim(-0.01, 0.45)
+    axes[0].set_ylabel(r"Einstein number $\Phi = q / \sqrt{(s-1) g D^3}$")
+    axes[0].legend(fontsize=7, loc="upper left")
+    axes[1].set_xscale("log")
+    axes[1].set_yscale("log")
+    axes[1].set_ylim(0.7 * floor, None)
+    axes[1].set_title(f"open triangles: Phi below {floor:g} (at rest)", fontsize=8)
+    fig.suptitle(f"cases/bedload, Ga = {ga:.2f}: transport against Shields number "
+                 f"(grey line: Theta_c = {bedload_laws.THETA_C_FRESH})", fontsize=9)
     fig.tight_layout()
     fig.savefig(plot, dpi=120)
     plt.close(fig)
