@@ -35,14 +35,8 @@ CASE = environment.CASES / "bedload"
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
            "end_s", "steady", "h_mobile_D", "q_uncertainty_min", "couple"]
-CASE_COUPLE = 50        # the case's DEM steps per fluid step (cases/bedload/Allrun)
 TEXT_COLUMNS = ("model", "bottom", "flow")
 BEDS = {"rough": "bed/small", "smooth": "bed/smooth"}
-# DEM steps per fluid step (Allrun -couple) where the case's 50 is too many for the law: ewy's
-# hindered drag in the packed bed (A up to about 14 at eps 0.45) makes the relaxation number
-# dt_f / tau of 50 steps about 5, and the fluid velocity held over the step then drives the bed
-# back and forth (q oscillating by +-5e-6 m^2/s at Theta 0.05); 5 steps keep it at 0.5.
-COUPLE = {"ewy": 5}
 FLOWS = {"open": "0", "duct": "1"}
 
 
@@ -74,10 +68,9 @@ def run_point(root, model, bottom, flow, theta, end, nprocs):
     env = environment.run_environment(openfoam=True)
     env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
     start = time.time()
-    couple = ["-couple", str(COUPLE[model])] if model in COUPLE else []
     out = subprocess.run([os.path.join(case, "Allrun"), "-theta", repr(theta), "-model", model,
                           "-bed", BEDS[bottom], "-top", FLOWS[flow], "-end", repr(end),
-                          "-np", str(nprocs)] + couple, env=env, stdout=subprocess.PIPE,
+                          "-np", str(nprocs)], env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True, errors="replace")
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")
@@ -100,6 +93,20 @@ def pick(summary, *names, default=math.nan):
         if isinstance(node, (int, float)) and node is not None:
             return float(node)
     return default
+
+
+def run_parameter(case, name):
+    """A number of the case's CFD/constant/runParameters as its Allrun wrote it (NaN if none):
+    the coupling interval Allrun chose for the model (5 for the hindered laws, else 50)."""
+    path = os.path.join(case or "", "CFD", "constant", "runParameters")
+    if not case or not os.path.isfile(path):
+        return math.nan
+    with open(path) as f:
+        for line in f:
+            words = line.replace(";", " ").split()
+            if len(words) >= 2 and words[0] == name:
+                return float(words[1])
+    return math.nan
 
 
 def error_lower_bound(case, start):
@@ -128,7 +135,7 @@ def summary_row(summary, model, bottom, flow, theta, end, wall, case=None):
                 steady_from_s=start, q_uncertainty=error, wall_s=round(wall, 1),
                 end_s=end, steady=int(bool(s.get("steady", False))),
                 h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound,
-                couple=COUPLE.get(model, CASE_COUPLE))
+                couple=run_parameter(case, "couple"))
 
 
 def read_rows(path):

@@ -105,3 +105,15 @@ def test_threshold_fit_recovers_the_form_it_fits():
     noisy = exact * (1 + 0.03 * np.random.default_rng(5).normal(size=theta.size))
     a, c, dc, chi2 = sweep.threshold_fit(theta, noisy, 0.03 * noisy)
     assert abs(c - 0.12) < 2 * dc and 0 < dc < 0.03
+
+
+def test_the_coupling_interval_is_read_from_the_run_parameters(tmp_path):
+    """The row's couple is what the case's Allrun chose (runParameters), not a copy of its rule."""
+    (tmp_path / "CFD" / "constant").mkdir(parents=True)
+    (tmp_path / "CFD" / "constant" / "runParameters").write_text(
+        "run\n{\n    couple          5;             // DEM steps per fluid step\n"
+        "    dt              1e-5;\n}\n")
+    assert sweep.run_parameter(str(tmp_path), "couple") == 5
+    assert sweep.run_parameter(str(tmp_path), "dt") == 1e-5
+    assert math.isnan(sweep.run_parameter(str(tmp_path), "mesh"))
+    assert math.isnan(sweep.run_parameter(None, "couple"))
