@@ -385,6 +385,14 @@ class Summary:
     extra: dict = field(default_factory=dict)
 
 
+def speedup(reference_cost, cost):
+    """reference_cost / cost; NaN where a cost is not measured: the solver's ClockTime counts
+    whole seconds, so a short run on an idle machine can take 0."""
+    if not (cost > 0 and math.isfinite(cost) and math.isfinite(reference_cost)):
+        return math.nan
+    return reference_cost / cost
+
+
 def summarise_bedload(rows):
     """One Summary per label (in the order of first appearance), the reference first."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
@@ -405,8 +413,8 @@ def summarise_bedload(rows):
         if s is ref:            # against itself: no error
             s.error, s.error_uncertainty = 0.0, 0.0
         s.verdict = "reference" if s is ref else verdict(s.error, s.error_uncertainty)
-        s.speedup_cpu = ref.cpu_per_s / s.cpu_per_s
-        s.speedup_wall = ref.wall_per_s / s.wall_per_s
+        s.speedup_cpu = speedup(ref.cpu_per_s, s.cpu_per_s)
+        s.speedup_wall = speedup(ref.wall_per_s, s.wall_per_s)
     return out
 
 
@@ -435,8 +443,8 @@ def summarise_fixed(rows):
 
             def rate(runs, key):
                 return sum(r[key] for r in runs) / sum(r["end_s"] for r in runs)
-            s.speedup_cpu = rate(base, "cpu_s") / rate(both, "cpu_s")
-            s.speedup_wall = rate(base, "wall_s") / rate(both, "wall_s")
+            s.speedup_cpu = speedup(rate(base, "cpu_s"), rate(both, "cpu_s"))
+            s.speedup_wall = speedup(rate(base, "wall_s"), rate(both, "wall_s"))
             s.verdict = "reference" if label == "reference" else verdict(s.error, 0.0)
         out.append(s)
     return out

@@ -107,6 +107,16 @@ def test_summarise_bedload():
     assert [t["runs"] for t in table] == [2, 1] and table[0]["simulated_s"] == 30.0
 
 
+def test_a_run_too_short_for_the_clock_has_no_speedup():
+    """The solver's ClockTime counts whole seconds: a short run on an idle machine reports 0 s
+    of wall time; its speed-up is unknown (NaN), not a division by zero."""
+    rows = [row("reference", 1.0e-6, 2e-8, 2, 1, axis="reference"),
+            row("default", 1.0e-6, 2e-8, 1, 0, axis="default")]
+    ref, default = ba.summarise_bedload(rows)
+    assert math.isnan(default.speedup_wall) and default.speedup_cpu == pytest.approx(2.0)
+    assert math.isnan(ba.speedup(1.0, 0.0)) and ba.speedup(3.0, 1.5) == 2.0
+
+
 def test_summarise_fixed():
     def fixed(label, point, a, a_res, cpu, end):
         r = row(label, a, 0.0, cpu, cpu, end=end)
