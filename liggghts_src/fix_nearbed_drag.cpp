@@ -86,7 +86,25 @@ bool finite3(const double v[3])
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+//- Onto the force fi: the drag fd, the buoyancy -displaced g (when on) and the pressure-gradient
+//  force fpg (NULL: none), in this order in every pass (evaluated, held and frozen drag alike)
+inline void add_fluid_forces(double *fi, const double *fd, bool buoyancy, double displaced,
+                             const double gravity[3], const double *fpg)
+{
+  fi[0] += fd[0]; fi[1] += fd[1]; fi[2] += fd[2];
+  if (buoyancy) {
+    fi[0] -= displaced * gravity[0];
+    fi[1] -= displaced * gravity[1];
+    fi[2] -= displaced * gravity[2];
+  }
+  if (fpg) { fi[0] += fpg[0]; fi[1] += fpg[1]; fi[2] += fpg[2]; }
+}
+
 }  // namespace
+
+// add_fluid_forces reads a held drag as state_[i] + FX
+static_assert(FixNearbedDrag::FY == FixNearbedDrag::FX + 1 &&
+              FixNearbedDrag::FZ == FixNearbedDrag::FX + 2, "the drag columns are FX, FY, FZ");
 
 /* ---------------------------------------------------------------------- */
 
@@ -1060,13 +1078,7 @@ void FixNearbedDrag::apply_drag(Pass pass)
       non_finite |= !std::isfinite(fd[0] + fd[1] + fd[2]);  // a NaN or an infinity in any component
       oscillating |= c * dt_oscillating > rmass[i];
 
-      f[i][0] += fd[0]; f[i][1] += fd[1]; f[i][2] += fd[2];
-      if (buoyancy) {
-        f[i][0] -= displaced * gravity[0];
-        f[i][1] -= displaced * gravity[1];
-        f[i][2] -= displaced * gravity[2];
-      }
-      if (fpg) { f[i][0] += fpg[i][0]; f[i][1] += fpg[i][1]; f[i][2] += fpg[i][2]; }
+      add_fluid_forces(f[i], fd, buoyancy, displaced, gravity, fpg ? fpg[i] : NULL);
 
       // The impulse is the drag momentum the velocity-Verlet steps give the particle: half a
       // step with the force of the last evaluation (the one the step's first half-kick used),
@@ -1101,15 +1113,9 @@ void FixNearbedDrag::apply_drag(Pass pass)
     for (int k = 0; k < checks.held; ++k) {
       const int i = batch_held_[k];
       double *s = state_[i];
-      f[i][0] += s[FX]; f[i][1] += s[FY]; f[i][2] += s[FZ];
-      if (buoyancy) {
-        const double diameter = 2.0 * radius[i];
-        const double displaced = displaced_coeff * diameter * diameter * diameter;
-        f[i][0] -= displaced * gravity[0];
-        f[i][1] -= displaced * gravity[1];
-        f[i][2] -= displaced * gravity[2];
-      }
-      if (fpg) { f[i][0] += fpg[i][0]; f[i][1] += fpg[i][1]; f[i][2] += fpg[i][2]; }
+      const double diameter = 2.0 * radius[i];
+      add_fluid_forces(f[i], s + FX, buoyancy, displaced_coeff * diameter * diameter * diameter,
+                       gravity, fpg ? fpg[i] : NULL);
       s[IX] += dt * s[FX]; s[IY] += dt * s[FY]; s[IZ] += dt * s[FZ];
       drag_sum[0] += s[FX]; drag_sum[1] += s[FY]; drag_sum[2] += s[FZ];
       held_sum[0] += 1.0;
@@ -1158,15 +1164,9 @@ void FixNearbedDrag::apply_frozen_drag(Pass pass)
   for (int i = 0; i < nlocal; ++i) {
     if (!acts_on(mask[i])) continue;
     double *s = state_[i];
-    f[i][0] += s[FX]; f[i][1] += s[FY]; f[i][2] += s[FZ];
-    if (buoyancy) {
-      const double diameter = 2.0 * radius[i];
-      const double displaced = displaced_coeff * diameter * diameter * diameter;
-      f[i][0] -= displaced * gravity[0];
-      f[i][1] -= displaced * gravity[1];
-      f[i][2] -= displaced * gravity[2];
-    }
-    if (fpg) { f[i][0] += fpg[i][0]; f[i][1] += fpg[i][1]; f[i][2] += fpg[i][2]; }
+    const double diameter = 2.0 * radius[i];
+    add_fluid_forces(f[i], s + FX, buoyancy, displaced_coeff * diameter * diameter * diameter,
+                     gravity, fpg ? fpg[i] : NULL);
     s[IX] += dt * s[FX]; s[IY] += dt * s[FY]; s[IZ] += dt * s[FZ];
     drag_sum[0] += s[FX]; drag_sum[1] += s[FY]; drag_sum[2] += s[FZ];
     bad_velocity |= !(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2] <= bound2);
