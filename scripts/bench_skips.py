@@ -104,9 +104,7 @@ def run(case, args):
     if out.returncode != 0:
         raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")
     rec = cc.read_record(case)
-    impulse = np.column_stack([rec[f"impulse_{c}"] for c in "xyz"])
-    fluid = np.column_stack([rec[f"fluid_{c}"] for c in "xyz"])
-    open_ = np.column_stack([rec[f"open_{c}"] for c in "xyz"])
+    impulse, fluid, open_ = cc.momentum_vectors(rec)
     closure = float(np.abs(fluid + impulse - open_).max() / np.abs(impulse).max())
     # totals over the run: the adaptive interval changes the number of steps
     dem = float(np.sum(rec["t_dem"]))

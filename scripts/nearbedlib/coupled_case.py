@@ -248,6 +248,13 @@ def read_record(case):
     return {c: data[:, k] for k, c in enumerate(header)}
 
 
+def momentum_vectors(rec):
+    """The particles' drag impulse, the source the fluid received and the last step's open part
+    of a record (read_record), each (steps x 3) [N s]: fluid = -impulse + open, to round-off."""
+    return tuple(np.column_stack([rec[f"{name}_{c}"] for c in "xyz"])
+                 for name in ("impulse", "fluid", "open"))
+
+
 def internal_field(case, time, name, ncells_per_proc=None):
     """A field's cell values, serial or gathered from processor*/ (concatenated by processor)."""
     from .foam_case import read_internal_field

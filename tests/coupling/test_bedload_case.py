@@ -33,9 +33,7 @@ def test_below_threshold_nothing_moves(tmp_path):
     n = rec["particles"]
     assert np.all(n == n[0]) and n[0] == 963          # the saved bed: 845 mobile + 118 frozen
     assert rec["volume_error"].max() < 1e-12
-    impulse = np.column_stack([rec[f"impulse_{c}"] for c in "xyz"])
-    fluid = np.column_stack([rec[f"fluid_{c}"] for c in "xyz"])
-    open_ = np.column_stack([rec[f"open_{c}"] for c in "xyz"])
+    impulse, fluid, open_ = cc.momentum_vectors(rec)
     assert np.abs(fluid + impulse - open_).max() < 1e-12 * np.abs(impulse).max()
 
     frames = read_dump(case / "DEM" / "post" / "particles.dump")

@@ -52,9 +52,7 @@ def coupled(tmp_path, name, model, nprocs, cfd=(1, 1, 1), dem="", end=0.02):
 def test_momentum_and_volume_balance(tmp_path, model, nprocs):
     case, n = coupled(tmp_path, f"{model}{nprocs}", model, nprocs, cfd=(nprocs, 1, 1))
     rec = cc.read_record(case)
-    impulse = np.column_stack([rec["impulse_x"], rec["impulse_y"], rec["impulse_z"]])
-    fluid = np.column_stack([rec["fluid_x"], rec["fluid_y"], rec["fluid_z"]])
-    open_ = np.column_stack([rec["open_x"], rec["open_y"], rec["open_z"]])
+    impulse, fluid, open_ = cc.momentum_vectors(rec)
     scale = np.abs(impulse).max()
     assert scale > 0
     # every step: fluid = -impulse + open part, to round-off
@@ -104,7 +102,5 @@ def test_a_rank_without_particles(tmp_path):
     rec = cc.read_record(case)
     assert np.all(rec["particles"] == 1)
     assert rec["particles_min"].max() == 0 and rec["particles_max"].min() == 1
-    impulse = np.column_stack([rec[f"impulse_{c}"] for c in "xyz"])
-    fluid = np.column_stack([rec[f"fluid_{c}"] for c in "xyz"])
-    open_ = np.column_stack([rec[f"open_{c}"] for c in "xyz"])
+    impulse, fluid, open_ = cc.momentum_vectors(rec)
     assert np.abs(fluid + impulse - open_).max() < 1e-12 * np.abs(impulse).max()

@@ -55,9 +55,7 @@ def case(tmp_path, name, fix_args, coupling, nprocs=1, end=0.02, statics=True, d
 
 def balances(root, n):
     rec = cc.read_record(root)
-    impulse = np.column_stack([rec["impulse_x"], rec["impulse_y"], rec["impulse_z"]])
-    fluid = np.column_stack([rec["fluid_x"], rec["fluid_y"], rec["fluid_z"]])
-    open_ = np.column_stack([rec["open_x"], rec["open_y"], rec["open_z"]])
+    impulse, fluid, open_ = cc.momentum_vectors(rec)
     scale = np.abs(impulse).max()
     assert scale > 0
     closure = np.abs(fluid + impulse - open_).max() / scale
