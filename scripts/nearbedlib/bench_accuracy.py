@@ -9,7 +9,8 @@ machine) in a copy of cases/bedload, from the saved bed, for `end` simulated sec
 transport rate is what `nearbed transport` gives: the mean over the steady part (start by
 MSER-5) with the blocking standard error (docs/transport.md). A setting may be run from
 several initial states (`Allrun -shift`: the saved bed moved against the cells), whose means
-are combined by inverse variance; their scatter checks the blocking errors. The error of a
+are combined by inverse variance; where they scatter more than their blocking errors say (the
+bed drifts slowly: about +-9 % between 10 s records at Theta 0.3), the scatter sets the error. The error of a
 setting is q / q_ref - 1 with the uncertainty of both means (independent runs); it is
 "within" 5 % when |error| + 2 sigma < 5 %, "beyond" when |error| - 2 sigma > 5 %. Cost: the
 solver's ExecutionTime (CPU) and ClockTime (wall) from its log over its time steps (the start-up
@@ -53,7 +54,7 @@ from . import environment
 
 # the initial states of --states N (Allrun -shift, in D): moved by fractions of a grain, so the
 # bed sits differently against the cells of every mesh of the benchmark
-SHIFTS = (0.0, 0.5, 0.25, 0.75)
+SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875)
 TOLERANCE = 0.05        # the error criterion of the issue: within 5 % of the reference
 COVERAGE = 2.0          # an error is resolved against TOLERANCE at this many standard errors
 
@@ -149,7 +150,11 @@ def relative_error(value, error, ref, ref_error):
 
 def combine(values, errors):
     """Inverse-variance mean of independent estimates with their standard errors: (mean,
-    error, chi2 per degree of freedom or NaN for one estimate). One estimate without an error
+    error, chi2 per degree of freedom or NaN for one estimate). When the estimates scatter more
+    than their errors say (chi2 per dof > 1: here the records of different initial states, whose
+    blocking errors miss the slow drift of the bed), the error is scaled by sqrt(chi2), the
+    Particle Data Group's scale factor (Review of Particle Physics, Introduction, "Averages
+    and fits"); it is never made smaller. One estimate without an error
     is returned as it is, error NaN; several, any without an error: the plain mean and the
     standard error of their scatter (independent runs: a cruder error, n - 1 degrees of
     freedom), chi2 NaN."""
@@ -163,7 +168,8 @@ def combine(values, errors):
     w = 1.0 / e ** 2
     mean = float(np.sum(w * v) / np.sum(w))
     chi2 = float(np.sum(w * (v - mean) ** 2) / (len(v) - 1)) if len(v) > 1 else math.nan
-    return mean, float(1.0 / math.sqrt(np.sum(w))), chi2
+    scale = math.sqrt(chi2) if chi2 > 1.0 else 1.0
+    return mean, scale / math.sqrt(float(np.sum(w))), chi2
 
 
 def verdict(err, sigma, tolerance=TOLERANCE, k=COVERAGE):

@@ -38,13 +38,20 @@ def test_relative_error_without_uncertainty_is_nan():
 
 def test_combine_inverse_variance():
     mean, err, chi2 = ba.combine([1.0, 1.2], [0.1, 0.1])
-    assert mean == pytest.approx(1.1)
+    # consistent estimates (chi2/dof < 1): the plain inverse-variance error
+    mean, err, chi2 = ba.combine([1.0, 1.05], [0.1, 0.1])
+    assert mean == pytest.approx(1.025)
+    assert chi2 == pytest.approx(2 * 0.25 ** 2)        # (0.025/0.1)^2 twice, 1 dof
     assert err == pytest.approx(0.1 / math.sqrt(2))
+    # scattered beyond their errors: the error scaled by sqrt(chi2/dof) (PDG scale factor)
+    mean, err, chi2 = ba.combine([1.0, 1.2], [0.1, 0.1])
+    assert mean == pytest.approx(1.1)
     assert chi2 == pytest.approx(2.0)                  # (0.1/0.1)^2 + (0.1/0.1)^2, 1 dof
+    assert err == pytest.approx(0.1 / math.sqrt(2) * math.sqrt(2.0))
     mean, err, chi2 = ba.combine([1.0, 2.0], [0.1, 0.2])   # weights 100 and 25
     assert mean == pytest.approx(1.2)
-    assert err == pytest.approx(1 / math.sqrt(125))
     assert chi2 == pytest.approx(100 * 0.2 ** 2 + 25 * 0.8 ** 2)
+    assert err == pytest.approx(math.sqrt(chi2 / 125))
 
 
 def test_combine_one_or_without_errors():
@@ -94,13 +101,14 @@ def test_summarise_bedload():
             row("reference", 1.04e-6, 2e-8, 2200, 4400, axis="reference", shift=0.5),
             row("fast", 1.05e-6, 3e-8, 300, 900, axis="coupling interval")]
     ref, fast = ba.summarise_bedload(rows)
-    assert ref.value == pytest.approx(1.02e-6) and ref.value_error == pytest.approx(2e-8 / 2 ** 0.5)
+    # chi2/dof = 2: the inverse-variance error 2e-8/sqrt(2) scaled by sqrt(2)
+    assert ref.value == pytest.approx(1.02e-6) and ref.value_error == pytest.approx(2e-8)
     assert ref.chi2 == pytest.approx(2.0)
     assert ref.cpu_per_s == pytest.approx(4200 / 30) and ref.verdict == "reference"
     assert ref.error == 0.0 and ref.speedup_cpu == pytest.approx(1.0)
-    e, s = ba.relative_error(1.05e-6, 3e-8, 1.02e-6, 2e-8 / 2 ** 0.5)
+    e, s = ba.relative_error(1.05e-6, 3e-8, 1.02e-6, 2e-8)
     assert fast.error == pytest.approx(e) and fast.error_uncertainty == pytest.approx(s)
-    assert fast.verdict == ba.verdict(e, s) == "unresolved"   # +2.9 % +- 3.3 %
+    assert fast.verdict == ba.verdict(e, s) == "unresolved"   # +2.9 % +- 3.6 %
     assert fast.speedup_cpu == pytest.approx((4200 / 30) / (300 / 15))
     assert fast.speedup_wall == pytest.approx((8400 / 30) / (900 / 15))
     table = ba.table_rows([ref, fast])
