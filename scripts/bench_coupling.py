@@ -16,7 +16,6 @@ Wall times on a shared 2-core machine: compare the ratios measured in one run.
 import argparse
 import os
 import re
-import shutil
 import subprocess
 import tempfile
 
@@ -24,9 +23,8 @@ import numpy as np
 
 # scripts/ is on sys.path when this file runs as a script
 from nearbedlib import coupled_case as cc
-from nearbedlib import environment
+from nearbedlib import bedload_runs, environment
 
-CASE = environment.CASES / "bedload"
 DT_FLUID = 5e-4          # the case's fluid step (50 DEM steps of 1e-5 s)
 
 
@@ -40,8 +38,7 @@ def edit(path, pattern, repl):
 def make(root, name, rx, ry, frozen):
     """The bedload case with its bed repeated rx x ry times (and its mesh with it)."""
     case = os.path.join(root, name)
-    shutil.copytree(CASE, case, ignore=shutil.ignore_patterns("processor*", "postProcessing",
-                                                              "[1-9]*", "0.[0-9]*", "post"))
+    bedload_runs.fresh_copy(case)
     mesh = os.path.join(case, "CFD", "system", "blockMeshDict")
     edit(mesh, r"^Lx .*$", f"Lx      {0.016 * rx!r};")
     edit(mesh, r"^Ly .*$", f"Ly      {0.008 * ry!r};")
@@ -55,11 +52,7 @@ def make(root, name, rx, ry, frozen):
 
 
 def run_coupled(case, nprocs, steps):
-    env = environment.run_environment(openfoam=True)
-    env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
-    out = subprocess.run([os.path.join(case, "Allrun"), "-np", str(nprocs),
-                          "-end", repr(steps * DT_FLUID)], env=env, stdout=subprocess.PIPE,
-                         stderr=subprocess.STDOUT, universal_newlines=True, errors="replace")
+    out = bedload_runs.run_allrun(case, ["-np", str(nprocs), "-end", repr(steps * DT_FLUID)])
     if not os.path.isfile(os.path.join(case, "CFD", "postProcessing", "coupling", "0",
                                        "coupling.dat")):
         raise RuntimeError(f"{case}: the coupled run failed:\n{out.stdout[-3000:]}")

@@ -24,8 +24,6 @@ import argparse
 import math
 import os
 import re
-import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -34,10 +32,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from nearbedlib import coupled_case as cc  # noqa: E402
-from nearbedlib import environment  # noqa: E402
+from nearbedlib import bedload_runs  # noqa: E402
 from nearbedlib.lammps_dump import read_dump  # noqa: E402
 
-CASE = environment.CASES / "bedload"
 SWITCHES = ("static", "inputs", "buried", "hcut", "adaptive")
 
 
@@ -57,10 +54,7 @@ def settings(on, args):
 
 
 def prepare(root, name, on, args):
-    case = os.path.join(root, name)
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(CASE, case, ignore=shutil.ignore_patterns(
-        "processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK"))
+    case = bedload_runs.fresh_copy(os.path.join(root, name))
     coupling, fix = settings(on, args)
     props = os.path.join(case, "CFD", "constant", "couplingProperties")
     with open(props) as f:
@@ -93,13 +87,9 @@ def transport_rate(case):
 
 
 def run(case, args):
-    env = environment.run_environment(openfoam=True)
-    env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
     start = time.time()
-    out = subprocess.run([os.path.join(case, "Allrun"), "-theta", repr(args.theta), "-model",
-                          args.model, "-end", repr(args.end), "-np", str(args.nprocs)],
-                         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         universal_newlines=True, errors="replace")
+    out = bedload_runs.run_allrun(case, ["-theta", repr(args.theta), "-model", args.model,
+                                         "-end", repr(args.end), "-np", str(args.nprocs)])
     wall = time.time() - start
     if out.returncode != 0:
         raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")

@@ -23,15 +23,12 @@ import csv
 import json
 import math
 import os
-import shutil
-import subprocess
 import tempfile
 import time
 
 # scripts/ is on sys.path when this file runs as a script
-from nearbedlib import environment
+from nearbedlib import bedload_runs, environment
 
-CASE = environment.CASES / "bedload"
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
            "end_s", "steady", "h_mobile_D", "q_uncertainty_min", "couple"]
@@ -61,17 +58,11 @@ def done(out):
 
 
 def run_point(root, model, bottom, flow, theta, end, nprocs):
-    case = os.path.join(root, f"{model}_{bottom}_{flow}_{theta:g}")
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(CASE, case, ignore=shutil.ignore_patterns(
-        "processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK"))
-    env = environment.run_environment(openfoam=True)
-    env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
+    case = bedload_runs.fresh_copy(os.path.join(root, f"{model}_{bottom}_{flow}_{theta:g}"))
     start = time.time()
-    out = subprocess.run([os.path.join(case, "Allrun"), "-theta", repr(theta), "-model", model,
-                          "-bed", BEDS[bottom], "-top", FLOWS[flow], "-end", repr(end),
-                          "-np", str(nprocs)], env=env, stdout=subprocess.PIPE,
-                         stderr=subprocess.STDOUT, universal_newlines=True, errors="replace")
+    out = bedload_runs.run_allrun(case, ["-theta", repr(theta), "-model", model,
+                                         "-bed", BEDS[bottom], "-top", FLOWS[flow],
+                                         "-end", repr(end), "-np", str(nprocs)])
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")
     if out.returncode != 0 or not os.path.isfile(summary):

@@ -41,7 +41,6 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import threading
 import time
@@ -50,7 +49,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import environment
+from . import bedload_runs, environment
 
 # the initial states of --states N (Allrun -shift, in D): moved by fractions of a grain, so the
 # bed sits differently against the cells of every mesh of the benchmark
@@ -285,17 +284,10 @@ def run_bedload(root, setting, shift, end):
         if os.path.isfile(log) and time.time() - os.path.getmtime(log) < 120:
             raise RuntimeError(f"{case}: its solver log changed within the last two minutes: "
                                f"another run is going on there")
-        shutil.rmtree(case, ignore_errors=True)
-        shutil.copytree(environment.CASES / "bedload", case, ignore=shutil.ignore_patterns(
-            "processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK",
-            "transport.csv", "transport.json", "transport*.png", "log.*", "Allrun.*"))
+        bedload_runs.fresh_copy(case)
         with open(os.path.join(case, "Allrun.args"), "w") as f:
             f.write(" ".join(args) + "\n")
-        env = environment.run_environment(openfoam=True)
-        env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
-        with open(os.path.join(case, "Allrun.log"), "w") as out:
-            proc = subprocess.run([os.path.join(case, "Allrun")] + args, env=env, stdout=out,
-                                  stderr=subprocess.STDOUT)
+        proc = bedload_runs.run_allrun(case, args, log=os.path.join(case, "Allrun.log"))
         if proc.returncode != 0:
             with open(os.path.join(case, "Allrun.log"), errors="replace") as f:
                 raise RuntimeError(f"{case}: Allrun {' '.join(args)} failed "

@@ -23,6 +23,15 @@ Scenarios (DEM-only with the fix's analytic fluid, then coupled with nearbedFoam
            dt_f = N dt_DEM; momentumSource semiImplicit, and explicit for cells of D. The
            coupling record gives the relaxation number dt_f/tau_p and the fluid's,
            dt_f sum(3 pi mu D A)/(rho_f eps V) (the largest over the cells).
+  packedbed the bedload case (cases/bedload, its saved packed bed of 1 mm grains, s = 2.5,
+           nu = 1e-4 m^2/s, one rank) at Theta = PACKED_THETA, below the threshold of every law (the Shields sweep:
+           0.078 for ewy, 0.13 for A1/A2, docs/validation.md), for PACKED_END s, over the
+           fluid step (DEM steps per fluid step: -couple) for a hindered law (ewy, A up to 14
+           in the bed) and a wall-only one (A2); the coupling record gives the relaxation
+           number dt_f/tau (h_ref here: the law's tau in the packed bed, not tau_p). A bed
+           below its threshold must stay at rest: it oscillates when the rms of
+           Phi(t) = q(t)/sqrt((s-1) g D^3) over the second half of the record exceeds
+           PACKED_PHI_RMS (at rest: below 2e-4; the oscillation at relaxation 5.5: 0.06).
 
 Classes, the first that applies (CLASSES, classify()):
 
@@ -43,7 +52,8 @@ Classes, the first that applies (CLASSES, classify()):
                of the approach, or the velocity or the drag changed direction at least
                ALTERNATION_MIN times in a row by more than ALTERNATION_TOL of its scale
                (period-2 oscillation of the held interval; the full-step velocity of velocity
-               Verlet is the mean of two half steps, so a 2-cycle shows in the drag)
+               Verlet is the mean of two half steps, so a 2-cycle shows in the drag); in the
+               packed bed: the bed moved (above)
   stable       none of these
 
 The default grid (SWEEP, 1056 runs) took 22 minutes on 2 cores with another sweep running on
@@ -60,7 +70,6 @@ import re
 import shutil
 import subprocess
 import tempfile
-import textwrap
 import time
 import warnings
 from pathlib import Path
@@ -73,7 +82,8 @@ from .lammps_dump import DumpError, read_dump
 SCHEMES = ("explicit", "frozen", "exponential")
 CLASSES = ("stable", "oscillating", "refused", "error", "eps", "lost", "nan", "blowup")
 FAILURES = ("refused", "error", "eps", "lost", "nan", "blowup")
-SCENARIOS = ("settle", "carry", "bed", "coupled")
+SCENARIOS = ("settle", "carry", "bed", "coupled", "packedbed")
+COUPLED_SCENARIOS = ("coupled", "packedbed")
 
 OVERSHOOT_TOL = 0.01      # of the approach |target - start|: the terminal velocity to 1 %
 ALTERNATION_TOL = 0.01    # of the series' scale
@@ -85,6 +95,10 @@ FROZEN_STEPS = 10         # DEM steps of a frozen run in the DEM-only scenarios
 COUPLED_DEM_RATIO = 0.1   # dt_DEM / tau_p of the coupled runs
 
 RHO_F, NU_WATER, G = 1000.0, 1e-6, 9.81
+
+PACKED_THETA = 0.05       # Shields number of the packed bed: below every law's threshold
+PACKED_END = 3.0          # simulated seconds (the oscillation at relaxation 5.5 shows in 1 s)
+PACKED_PHI_RMS = 1e-3     # rms of Phi(t) over the second half beyond which the bed moved
 
 
 # ------------------------------------------------------------------------------ classification
@@ -174,7 +188,8 @@ def classify(returncode, found, evidence):
     if returncode != 0:
         return "error"
     if (evidence.get("overshoot", 0.0) > OVERSHOOT_TOL
-            or evidence.get("alternations", 0) >= ALTERNATION_MIN):
+            or evidence.get("alternations", 0) >= ALTERNATION_MIN
+            or evidence.get("bed_moved", False)):
         return "oscillating"
     return "stable"
 
@@ -452,6 +467,15 @@ def coupled_spec(scheme, s, cell, ratio, source="semiImplicit", quick=False):
                           every=n, scheme=scheme, density=s * RHO_F, d=d, source=source))
 
 
+def packedbed_spec(model, couple, quick=False):
+    """The bedload case's packed bed at Theta = PACKED_THETA (scenario packedbed) with `couple`
+    DEM steps per fluid step; the held interval and the relaxation number come from the run."""
+    row = _base("packedbed", "explicit", float("nan"), float("nan"), couple, model=model,
+                source="", steps=float("nan"), h_ref=float("nan"), h_start=float("nan"))
+    return dict(row=row, kind="packedbed", model=model, couple=couple,
+                end=0.05 if quick else PACKED_END)
+
+
 # ----------------------------------------------------------------------------------- running
 def _frames(path):
     try:
@@ -533,10 +557,70 @@ def run_coupled(spec, workdir):
     return _finish(spec, code, text, _frames(os.path.join(case, "DEM", "dump.s")), seconds, extra)
 
 
+def phi_rms(t, q, scale):
+    """rms of Phi(t) = q(t)/scale over the second half of the record t (the start, where the
+    saved bed settles into the new flow, left out)."""
+    t, q = np.asarray(t, float), np.asarray(q, float)
+    late = q[t >= 0.5 * t[-1]] / scale
+    return float(np.sqrt(np.mean(late * late)))
+
+
+def run_packedbed(spec, workdir):
+    """One run of the bedload case's Allrun (one rank) in workdir/case; the map's row."""
+    from . import bedload_case, bedload_runs
+    case = bedload_runs.fresh_copy(os.path.join(workdir, "case"))
+    args = ["-np", "1", "-model", spec["model"], "-theta", f"{PACKED_THETA:g}",
+            "-couple", str(spec["couple"]), "-end", f"{spec['end']:g}"]
+    t0 = time.time()
+    try:
+        proc = bedload_runs.run_allrun(case, args, timeout=3600)
+        code, text = proc.returncode, proc.stdout
+    except subprocess.TimeoutExpired as err:
+        code, text = -1, (err.stdout or "") + "\nERROR: timeout"
+    seconds = time.time() - t0
+    solver_log = os.path.join(case, "CFD", "log.nearbedFoam")
+    if os.path.isfile(solver_log):
+        with open(solver_log, errors="replace") as f:
+            text += f.read()
+    row = dict(spec["row"])
+    extra = {}
+    try:
+        p = bedload_case.read_parameters(os.path.join(case, "DEM", "log.liggghts"),
+                                         bedload_case.COUPLED_KEYS)
+        s = p["rho_p"] / p["rho_f"]
+        dt_f = spec["couple"] * p["dt"]
+        tau_p = p["rho_p"] * p["D"] ** 2 / (18 * p["rho_f"] * p["nu"])
+        row.update(density_ratio=s, held_over_tau_p=dt_f / tau_p,
+                   dt_dem_over_tau_p=p["dt"] / tau_p, cells_per_d=float("nan"))
+        series = np.loadtxt(os.path.join(case, "transport.csv"), delimiter=",", skiprows=1,
+                            ndmin=2)
+        rms = phi_rms(series[:, 0], series[:, 1], math.sqrt((s - 1) * p["g"] * p["D"] ** 3))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            rec = coupled_case.read_record(case)
+        relax = float(np.nanmax(rec["relaxation"]))
+        row.update(h_ref=relax, h_start=float(rec["relaxation"][0]), steps=len(rec["relaxation"]),
+                   phi_rms=rms)
+        extra = dict(finite=bool(np.all(np.isfinite(series))), bed_moved=rms > PACKED_PHI_RMS,
+                     clamped=int(np.nansum(rec["clamped_cells"])), relaxation_max=relax,
+                     particle_courant_max=float(np.nanmax(rec["particle_Co"])),
+                     fluid_relaxation_max=float(np.nanmax(rec.get("fluid_relaxation", np.nan))))
+    except (OSError, IndexError, KeyError, ValueError, bedload_case.CaseError) as err:
+        text += f"\nERROR: the packed-bed run's outputs: {err}"
+        code = code or 1
+    spec = dict(spec, row=row, mass=[], ke_ref=0.0, u_ref=1.0, f_ref=1.0, target=None,
+                start=None, component=0)
+    return _finish(spec, code, text, [], seconds, extra)
+
+
+RUNNERS = {"coupled": lambda spec, workdir: run_coupled(spec, workdir),
+           "packedbed": lambda spec, workdir: run_packedbed(spec, workdir)}
+
+
 def run_one(spec, workdir, keep=False):
     """Run one spec in `workdir` (removed afterwards unless keep); returns its CSV row."""
     try:
-        row = (run_coupled if spec["kind"] == "coupled" else run_dem)(spec, workdir)
+        row = RUNNERS.get(spec["kind"], run_dem)(spec, workdir)
     finally:
         if not keep:
             shutil.rmtree(workdir, ignore_errors=True)
@@ -554,6 +638,9 @@ SWEEP = dict(
     coupled_ratios=(0.1, 0.3, 1.0, 3.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 2.5, 8.0),
     coupled_cells=(1.0, 2.0, 3.0),            # cell size in D
+    # the packed bed: DEM steps per fluid step of each law (dt 1e-5 s): relaxation numbers
+    # 0.55 to 5.5 for ewy, 0.66 to 2 for A2
+    packed=(("ewy", (5, 10, 20, 30, 50)), ("A2", (50, 100, 150))),
 )
 # the denser grid of --full (about 4 times the runs of SWEEP: for a quiet machine)
 FULL = dict(
@@ -565,16 +652,21 @@ FULL = dict(
     coupled_ratios=(0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 1.5, 2.5, 8.0),
     coupled_cells=(1.0, 1.5, 2.0, 3.0),
+    packed=(("ewy", (5, 10, 15, 20, 25, 30, 40, 50)), ("A2", (50, 75, 100, 150, 200))),
 )
 QUICK = dict(ratios=(0.1, 0.7, 3.0), density_ratios=(2.5,), free_density_ratios=(2.5,),
              reynolds=(10.0,),
-             coupled_ratios=(1.0, 3.0), coupled_density_ratios=(2.5,), coupled_cells=(2.0,))
+             coupled_ratios=(1.0, 3.0), coupled_density_ratios=(2.5,), coupled_cells=(2.0,),
+             packed=(("A2", (50,)),))
 
 
 def sweep_specs(scenarios=SCENARIOS, quick=False, full=False):
     """The specs of the default sweep (or of the --quick smoke test, or of the --full grid)."""
     p = QUICK if quick else FULL if full else SWEEP
     specs = []
+    if "packedbed" in scenarios:        # first: the longest runs
+        specs += [packedbed_spec(model, n, quick) for model, couples in p["packed"]
+                  for n in couples]
     for scheme in SCHEMES:
         for s in sorted(set(p["density_ratios"]) | set(p["free_density_ratios"])):
             free = s in p["free_density_ratios"]
@@ -595,12 +687,12 @@ def sweep_specs(scenarios=SCENARIOS, quick=False, full=False):
     return specs
 
 
-COLUMNS = ("scenario", "scheme", "density_ratio", "re_p", "cells_per_d", "source",
+COLUMNS = ("scenario", "scheme", "model", "density_ratio", "re_p", "cells_per_d", "source",
            "held_over_tau_p", "dt_dem_over_tau_p", "steps_held", "a_ref", "s_law", "h_start",
            "h_ref", "steps", "cls", "refused_step", "warned", "warned_relaxation",
            "warned_courant", "warned_cells", "warned_fluid_relaxation", "ke_max_ratio",
            "overshoot", "alternations", "terminal_error", "relaxation_max",
-           "fluid_relaxation_max", "particle_courant_max", "clamped_cells",
+           "fluid_relaxation_max", "particle_courant_max", "clamped_cells", "phi_rms",
            "frames", "returncode", "seconds", "message")
 
 
@@ -614,7 +706,7 @@ def write_csv(path, rows):
 
 def read_csv(path):
     def value(k, v):
-        if k in ("scenario", "scheme", "source", "cls", "message"):
+        if k in ("scenario", "scheme", "model", "source", "cls", "message"):
             return v
         if k.startswith("warned"):
             return v == "True"
@@ -659,6 +751,8 @@ def _group_key(r):
         return ("Re_p", r["re_p"])
     if r["scenario"] == "bed":
         return ("s", r["density_ratio"])
+    if r["scenario"] == "packedbed":
+        return ("model", r["model"])
     return ("cells/D " + r["source"], r["cells_per_d"])
 
 
@@ -688,8 +782,8 @@ def check_agreement(rows):
     """The fix's warnings and errors against the classes, per scheme (DEM-only runs and the
     coupled ones apart): a run is flagged when the fix warned or refused it."""
     out = []
-    for layer, sel in (("DEM", lambda r: r["scenario"] != "coupled"),
-                       ("coupled", lambda r: r["scenario"] == "coupled")):
+    for layer, sel in (("DEM", lambda r: r["scenario"] not in COUPLED_SCENARIOS),
+                       ("coupled", lambda r: r["scenario"] in COUPLED_SCENARIOS)):
         for scheme in SCHEMES:
             rs = [r for r in rows if sel(r) and r["scheme"] == scheme]
             if not rs:
@@ -706,7 +800,7 @@ def check_agreement(rows):
 def coupling_agreement(rows):
     """The coupling's relaxation-number and particle-Courant warnings against the classes, over
     the coupled runs the fix did not refuse (a refused run stops before the coupling's checks)."""
-    rs = [r for r in rows if r["scenario"] == "coupled" and r["cls"] != "refused"]
+    rs = [r for r in rows if r["scenario"] in COUPLED_SCENARIOS and r["cls"] != "refused"]
     out = []
     for key, label in (("warned_relaxation", "relaxation number dt_f/tau_p"),
                        ("warned_fluid_relaxation", "fluid relaxation number (explicit source)"),
@@ -730,11 +824,13 @@ def markdown(rows):
     lines = ["## Where each scheme fails", "",
              "Smallest held interval over tau_p of a run that is not stable and of a failure, "
              "over all density ratios; in brackets h_ref (over tau = m/(3 pi mu D A) at the "
-             "reference state) and the class.", "",
+             "reference state; packedbed: the largest relaxation number dt_f/tau of the "
+             "coupling record, the law's tau in the packed bed) and the class.", "",
              "| scenario | scheme | parameter | runs | last stable | first not stable | "
              "first failure | classes |", "|---|---|---|---:|---|---|---|---|"]
     for o in onsets(rows):
-        lines.append(f"| {o['scenario']} | {o['scheme']} | {o['parameter']} = {o['value']:g} | "
+        value = f"{o['value']:g}" if isinstance(o["value"], float) else o["value"]
+        lines.append(f"| {o['scenario']} | {o['scheme']} | {o['parameter']} = {value} | "
                      f"{o['runs']} | {_at(o['last_stable'])} | {_at(o['first_bad'])} | "
                      f"{_at(o['first_fail'])} | {', '.join(o['classes'])} |")
     lines += ["", "## The fix's checks against the map", "",
@@ -787,6 +883,12 @@ def _panels(rows):
             ticks = sorted({r["cells_per_d"] for r in rows if sel(r)})
             out.append((f"coupled cluster, momentumSource {source}: cells per D", sel,
                         "cells per D", lambda r: r["cells_per_d"] * offset(r), ticks, "coupled"))
+    sel = lambda r: r["scenario"] == "packedbed"
+    if any(sel(r) for r in rows):
+        out.append((f"packed bed at Theta {PACKED_THETA:g} (" +
+                    ", ".join(sorted({r['model'] for r in rows if sel(r)})) +
+                    "): relaxation number", sel, "dt_f / tau (coupling record)",
+                    lambda r: r["h_ref"], [0.3, 1.0, 3.0, 10.0], "packedbed"))
     return out
 
 
@@ -808,6 +910,8 @@ def _theory(ax, kind, scheme):
             ax.plot(k / a, res, "k" + ls, lw=0.8, label=f"h = {k}")
             if kind == "settle":
                 ax.plot(k / ((1 + s) * a), res, "m" + ls, lw=0.8, label=f"h (1+s) = {k}")
+    elif kind == "packedbed":
+        ax.axhline(1.0, color="k", ls="--", lw=0.8, label="the coupling's limit")
     elif scheme != "exponential" and (kind == "bed" or scheme == "frozen"):
         a = wall_factor(0.5) if kind == "bed" else correction("standard", 10.0, COUPLED_RE)
         for k, ls in ((1, "--"), (2, "-")):

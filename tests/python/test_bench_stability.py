@@ -172,7 +172,38 @@ def test_classify_takes_the_first_class_that_applies():
     assert bs.classify(0, scan(MESSAGES["warning"]), dict(calm, overshoot=0.02)) == "oscillating"
     assert bs.classify(0, QUIET, dict(calm, overshoot=0.5 * bs.OVERSHOOT_TOL)) == "stable"
     assert bs.classify(0, QUIET, dict(calm, alternations=bs.ALTERNATION_MIN)) == "oscillating"
+    assert bs.classify(0, QUIET, dict(calm, bed_moved=True)) == "oscillating"
     assert set(bs.FAILURES) < set(bs.CLASSES)
+
+
+def test_phi_rms_is_of_the_second_half_of_the_record():
+    """A bed at rest below its threshold: Phi(t) over the second half only (the saved bed's
+    settling at the start is left out); a sine of amplitude a has rms a / sqrt(2)."""
+    t = np.linspace(0.0, 2.0, 2001)
+    q = np.where(t < 1.0, 5.0, 3e-3 * np.sin(2 * np.pi * 10 * t))
+    assert bs.phi_rms(t, q, 1.0) == pytest.approx(3e-3 / np.sqrt(2), rel=1e-3)
+    assert bs.phi_rms(t, 2 * q, 2.0) == pytest.approx(bs.phi_rms(t, q, 1.0))
+
+
+def test_packed_bed_rows_in_the_tables():
+    """The packed bed's rows are grouped by law, counted with the coupled layer and with the
+    coupling's warnings, and plotted on their relaxation numbers."""
+    def row(model, h, cls, warned_relaxation):
+        return dict(scenario="packedbed", scheme="explicit", model=model, density_ratio=2.5,
+                    re_p=float("nan"), cells_per_d=float("nan"), source="",
+                    held_over_tau_p=h / 15, h_ref=h, cls=cls, warned=False,
+                    warned_relaxation=warned_relaxation, warned_courant=False,
+                    warned_fluid_relaxation=False)
+    rows = [row("ewy", 0.55, "stable", False), row("ewy", 2.2, "stable", True),
+            row("ewy", 5.5, "oscillating", True), row("A2", 0.66, "stable", False)]
+    o = {x["value"]: x for x in bs.onsets(rows)}
+    assert o["ewy"]["first_bad"]["h_ref"] == 5.5 and o["ewy"]["last_stable"]["h_ref"] == 2.2
+    assert o["A2"]["first_bad"] is None
+    assert [a["layer"] for a in bs.check_agreement(rows)] == ["coupled"]
+    c = {x["check"]: x for x in bs.coupling_agreement(rows)}["relaxation number dt_f/tau_p"]
+    assert (c["warned_bad"], c["warned_stable"], c["quiet_stable"]) == (1, 1, 2)
+    assert "| packedbed | explicit | model = ewy | 3 |" in bs.markdown(rows)
+    assert [p[5] for p in bs._panels(rows)] == ["packedbed"]
 
 
 def test_report_tables_from_rows():
@@ -200,7 +231,7 @@ def test_sweep_covers_every_scheme_and_the_parameters_of_the_issue():
     specs = bs.sweep_specs()
     rows = [s["row"] for s in specs]
     assert {r["scheme"] for r in rows} == set(bs.SCHEMES)
-    dem = [r for r in rows if r["scenario"] != "coupled"]
+    dem = [r for r in rows if r["scenario"] not in bs.COUPLED_SCENARIOS]
     assert min(r["held_over_tau_p"] for r in dem) <= 0.03 and max(r["held_over_tau_p"] for r in dem) >= 100
     assert {r["density_ratio"] for r in dem} == {1.05, 1.5, 2.5, 8.0}
     assert min(r["re_p"] for r in rows if r["scenario"] == "settle") == 0.1
@@ -212,12 +243,22 @@ def test_sweep_covers_every_scheme_and_the_parameters_of_the_issue():
     frozen = [r for r in dem if r["scheme"] == "frozen"]
     assert all(r["steps_held"] == bs.FROZEN_STEPS for r in frozen)
     assert all(math.isclose(r["dt_dem_over_tau_p"] * r["steps_held"], r["held_over_tau_p"])
-               for r in rows)
+               for r in rows if r["scenario"] != "packedbed")
+    # the packed bed: a hindered and a wall-only law, each over several fluid steps
+    packed = [r for r in rows if r["scenario"] == "packedbed"]
+    assert {r["model"] for r in packed} == {"ewy", "A2"}
+    assert all(len({r["steps_held"] for r in packed if r["model"] == m}) >= 3
+               for m in ("ewy", "A2"))
 
 
 def test_full_grid_contains_the_default_one():
     """--full refines every axis of the default sweep and keeps its points."""
     for key, values in bs.SWEEP.items():
+        if key == "packed":         # per law: its fluid steps
+            full = dict(bs.FULL[key])
+            for model, couples in values:
+                assert set(couples) < set(full[model]), model
+            continue
         assert set(values) <= set(bs.FULL[key]), key
         assert len(bs.FULL[key]) > len(values), key
     assert len(bs.sweep_specs(full=True)) > 3 * len(bs.sweep_specs())

@@ -61,3 +61,23 @@ def test_quick_coupled_map(tmp_path):
     assert by[("exponential", 1.0)]["cls"] == "stable"
     assert all(r["frames"] > 1 for r in rows if r["cls"] != "refused")
     assert all(r["relaxation_max"] > 0 for r in rows if r["cls"] != "refused")
+
+
+def test_quick_packed_bed(tmp_path):
+    """One short run of the bedload case's packed bed (A2, 50 DEM steps per fluid step): the
+    row's held interval is dt_f / tau_p of the case (D 1 mm, rho_p 2500, nu 1e-4: tau_p =
+    rho_p D^2 / (18 rho_f nu) = 1.389 ms; dt_f = 50 x 1e-5 s) and its relaxation number is
+    the coupling record's, of the law's tau in the bed: A2 has A >= 1 there (the wall factor),
+    so dt_f/tau >= dt_f/tau_p, and the case's comment bounds it by 0.66 (cases/bedload/Allrun)."""
+    try:
+        environment.program("nearbedFoam")
+    except environment.NotFoundError as err:
+        pytest.skip(str(err))
+    _, rows = run_quick(tmp_path, ["packedbed"])
+    assert len(rows) == 1
+    r = rows[0]
+    assert r["model"] == "A2" and r["steps_held"] == 50
+    tau_p = 2500 * 1e-3 ** 2 / (18 * 1000 * 1e-4)
+    assert r["held_over_tau_p"] == pytest.approx(50 * 1e-5 / tau_p, rel=1e-5)
+    assert r["held_over_tau_p"] <= r["relaxation_max"] <= 0.66
+    assert r["cls"] in ("stable", "oscillating") and r["phi_rms"] >= 0

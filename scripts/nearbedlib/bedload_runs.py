@@ -1,0 +1,42 @@
+"""Copies and runs of cases/bedload for the studies that run it many times (the Shields sweep,
+`nearbed bench accuracy`, `bench stability`'s packed bed, the coupling and skip benchmarks)."""
+import os
+import shutil
+import subprocess
+
+from . import environment
+
+CASE = environment.CASES / "bedload"
+
+# what a run writes into the case (Allrun, the solver, `nearbed transport`): left out of a copy,
+# so that a copy of a case that has been run starts afresh from the saved bed
+RUN_OUTPUTS = ("processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK",
+               "transport.csv", "transport.json", "transport*.png", "log.*", "Allrun.*")
+
+
+def fresh_copy(dest, source=CASE):
+    """A copy of the bedload case at dest (replacing what is there) without a run's outputs."""
+    shutil.rmtree(dest, ignore_errors=True)
+    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*RUN_OUTPUTS))
+    return dest
+
+
+def allrun_environment():
+    """The environment of an Allrun: OpenFOAM's, and this build's programs (nearbed,
+    nearbedFoam) first on PATH, as Allrun calls them by name."""
+    env = environment.run_environment(openfoam=True)
+    env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
+    return env
+
+
+def run_allrun(case, args, log=None, timeout=None):
+    """Run case/Allrun with args; its output goes to the file log (or is captured). Returns the
+    CompletedProcess (not checked: the caller says what a failure means)."""
+    cmd = [os.path.join(case, "Allrun")] + [str(a) for a in args]
+    if log is None:
+        return subprocess.run(cmd, env=allrun_environment(), stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, universal_newlines=True,
+                              errors="replace", timeout=timeout)
+    with open(log, "w") as out:
+        return subprocess.run(cmd, env=allrun_environment(), stdout=out,
+                              stderr=subprocess.STDOUT, timeout=timeout)
