@@ -2,9 +2,9 @@
 grains (in contact) under the laminar channel at Shields number 0.3, 96 D x 32 D, 13 056 cells.
 
 Per coupling step (50 DEM steps; from the solver's record postProcessing/coupling/0/coupling.dat,
-the first `--skip` steps left out): the fluid step, the DEM steps and the coupling (fluid to
-particles, gather, deposit; the exchanges within them), on 1 and 2 ranks; the bytes each rank
-sends per step against the particles it holds. Also the coupled step with the fluid frozen
+the first `--skip` steps left out, the median of the others): the fluid step, the DEM steps and
+the coupling (fluid to particles, gather, deposit; the exchanges within them), on 1 and 2
+ranks; the bytes each rank sends per step against the particles it holds. Also the coupled step with the fluid frozen
 (frozenFluid) against LIGGGHTS alone with fix nearbed/drag on the same grains and steps (its
 Loop time; the fix then reads the analytic flow and a bed plane instead of the coupled inputs).
 
@@ -72,11 +72,20 @@ def liggghts_alone(case, rx, ry, steps, nprocs):
     return float(m[0]) / steps, int(m[2])
 
 
+STALL = 3.0     # a step that took this many times the median: the process was held up
+
+
 def summary(case, skip):
+    """Median of every column of the record over the steps after `skip` (a shared machine can
+    hold a process up: one step of the idle machine's 1-rank run took 9.7 s against a median of
+    24 ms, and took the mean fluid step to 414 ms), and the steps held up."""
     rec = cc.read_record(case)
-    mean = {k: float(np.mean(v[skip:])) for k, v in rec.items()}
-    mean["steps"] = len(rec["time"]) - skip
-    return mean
+    out = {k: float(np.median(v[skip:])) for k, v in rec.items()}
+    total = sum(rec[k][skip:] for k in ("t_fluid", "t_dem", "t_to_particles", "t_gather",
+                                        "t_deposit"))
+    out["steps"] = len(rec["time"]) - skip
+    out["stalls"] = int(np.sum(total > STALL * np.median(total)))
+    return out
 
 
 def main():
@@ -105,7 +114,9 @@ def main():
         rows.append(dict(name=f"np{nprocs}_liggghts", nprocs=nprocs, alone=alone, natoms=natoms))
 
     print(f"\ngrains: {rows[0]['particles']:.0f}, cells: {48 // 6 * rx * 4 * ry * 17}")
-    print("per coupling step [ms]   fluid     DEM  to-part  gather deposit (exchange)  coupling share")
+    print("per coupling step [ms], median over the steps")
+    print("                         fluid     DEM  to-part  gather deposit (exchange)  coupling share"
+          "  held up")
     for r in rows:
         if "alone" in r:
             print(f"{r['name']:<18}       -  {1e3 * r['alone']:7.1f}   (LIGGGHTS alone + fix, "
@@ -116,7 +127,7 @@ def main():
         print(f"{r['name']:<18} {1e3 * r['t_fluid']:7.1f} {1e3 * r['t_dem']:7.1f} "
               f"{1e3 * r['t_to_particles']:8.2f} {1e3 * r['t_gather']:7.2f} "
               f"{1e3 * r['t_deposit']:7.2f} ({1e3 * r['t_exchange']:6.2f})   "
-              f"{100 * coupling / total:5.1f} %")
+              f"{100 * coupling / total:5.1f} %   {r['stalls']:3d} of {r['steps']}")
     print("\nbytes sent per step and rank against the particles each holds (smallest, largest rank)")
     for r in rows:
         if "alone" in r or r["frozen"]:
