@@ -10,11 +10,18 @@ end_s (simulated time), steady (1: the record passed the steady-state and block-
 of `nearbed transport`; 0: it did not, q is then the mean after steady_from_s without an error
 bar), h_mobile_D (mobile-layer thickness in diameters), q_uncertainty_min (where the blocking
 found no plateau: the largest blocked error with 8 blocks, a lower bound of the error of q),
-couple (DEM steps per fluid step).
+couple (DEM steps per fluid step), shift (the initial state: Allrun -shift, the saved bed moved
+by that many D along the flow; rows without it are of shift 0).
+
+With --states N every point is run from N initial states (shifts 0, 0.5, 0.25, 0.75, ... D);
+the report combines the rows of a point by inverse variance, their error scaled up where they
+scatter more than their blocking errors say (timeseries.combine_estimates): between 10 s records
+of one point q scatters by about +-9 %, several times one record's blocking error.
 
     /usr/bin/python3 scripts/sweep_bedload.py                  # the sweep of docs/validation.md
     /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2  # two points at a time, one rank each
     /usr/bin/python3 scripts/sweep_bedload.py --models A2 --thetas 0.05 0.3 --end 3   # a part
+    /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2 --end 10 --states 4   # error bars
     /usr/bin/python3 scripts/sweep_bedload.py --report    # table and data/bedload_sweep.png
 """
 import argparse
@@ -31,7 +38,7 @@ from nearbedlib import bedload_runs, environment
 
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
-           "end_s", "steady", "h_mobile_D", "q_uncertainty_min", "couple"]
+           "end_s", "steady", "h_mobile_D", "q_uncertainty_min", "couple", "shift"]
 TEXT_COLUMNS = ("model", "bottom", "flow")
 BEDS = {"rough": "bed/small", "smooth": "bed/smooth"}
 FLOWS = {"open": "0", "duct": "1"}
@@ -54,15 +61,41 @@ def done(out):
         return set()
     with open(out) as f:
         rows = csv.DictReader(line for line in f if not line.startswith("#"))
-        return {(r["model"], r["bottom"], r["flow"], float(r["Theta_target"])) for r in rows}
+        return {(r["model"], r["bottom"], r["flow"], float(r["Theta_target"]),
+                 float(r.get("shift") or 0.0)) for r in rows}
 
 
-def run_point(root, model, bottom, flow, theta, end, nprocs):
-    case = bedload_runs.fresh_copy(os.path.join(root, f"{model}_{bottom}_{flow}_{theta:g}"))
+def add_new_columns(path):
+    """Rewrite a sweep CSV written with fewer of COLUMNS (an older sweep) with all of them, the
+    new ones empty (read as NaN; shift as 0), so that new rows can be appended under its header."""
+    if not os.path.isfile(path):
+        return
+    with open(path) as f:
+        lines = f.readlines()
+    comments = [line for line in lines if line.startswith("#")]
+    rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
+    header = next((line for line in lines if not line.startswith("#")), "").strip().split(",")
+    if header == COLUMNS:
+        return
+    unknown = [c for c in header if c not in COLUMNS]
+    if unknown:
+        raise SystemExit(f"{path}: columns {', '.join(unknown)} are not a sweep's ({', '.join(COLUMNS)})")
+    with open(path, "w", newline="") as f:
+        f.writelines(comments)
+        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: r.get(c, "") for c in COLUMNS})
+
+
+def run_point(root, model, bottom, flow, theta, end, nprocs, shift=0.0):
+    name = f"{model}_{bottom}_{flow}_{theta:g}" + (f"_shift{shift:g}" if shift else "")
+    case = bedload_runs.fresh_copy(os.path.join(root, name))
     start = time.time()
     out = bedload_runs.run_allrun(case, ["-theta", repr(theta), "-model", model,
                                          "-bed", BEDS[bottom], "-top", FLOWS[flow],
-                                         "-end", repr(end), "-np", str(nprocs)])
+                                         "-end", repr(end), "-np", str(nprocs)]
+                                  + (["-shift", f"{shift:g}"] if shift else []))
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")
     if out.returncode != 0 or not os.path.isfile(summary):
@@ -111,7 +144,7 @@ def error_lower_bound(case, start):
     return timeseries.blocking_lower_bound(record["q"][record["time"] >= start - 1e-9])
 
 
-def summary_row(summary, model, bottom, flow, theta, end, wall, case=None):
+def summary_row(summary, model, bottom, flow, theta, end, wall, case=None, shift=0.0):
     """The CSV row of one point from its transport summary (transport.json) and, for the lower
     bound of the error where there is no error bar, its record (case/transport.csv)."""
     s = summary
@@ -126,7 +159,7 @@ def summary_row(summary, model, bottom, flow, theta, end, wall, case=None):
                 steady_from_s=start, q_uncertainty=error, wall_s=round(wall, 1),
                 end_s=end, steady=int(bool(s.get("steady", False))),
                 h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound,
-                couple=run_parameter(case, "couple"))
+                couple=run_parameter(case, "couple"), shift=shift)
 
 
 def read_rows(path):
@@ -137,7 +170,38 @@ def read_rows(path):
             if k not in TEXT_COLUMNS:
                 v = r.get(k)
                 r[k] = float(v) if v not in (None, "", "nan") else math.nan
+        if math.isnan(r["shift"]):          # rows of before the column: the saved bed as it is
+            r["shift"] = 0.0
     return rows
+
+
+def combine_states(rows):
+    """One row per point (model, bottom, flow, Theta_target) in the order of first appearance:
+    a point run from several initial states gets the inverse-variance mean of q (its error
+    scaled up by their scatter, timeseries.combine_estimates; the lower bounds where a record
+    had no error bar, else 5 %), Phi and q_nu scaled with q, the plain mean of the other
+    numbers; `states` counts the rows, `state_chi2` is their chi2 per degree of freedom."""
+    from nearbedlib import timeseries
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["model"], r["bottom"], r["flow"], r["Theta_target"]), []).append(r)
+    out = []
+    for rs in groups.values():
+        if len(rs) == 1:
+            out.append(dict(rs[0], states=1, state_chi2=math.nan))
+            continue
+        errors = [next((v for v in (r["q_uncertainty"], r["q_uncertainty_min"])
+                        if not math.isnan(v)), 0.05 * abs(r["q"])) for r in rs]
+        q, dq, chi2 = timeseries.combine_estimates([r["q"] for r in rs], errors)
+        row = {k: (float(sum(r[k] for r in rs) / len(rs)) if k not in TEXT_COLUMNS else rs[0][k])
+               for k in COLUMNS}
+        scale = [r["q_nu"] / r["q"] for r in rs if r["q"]]
+        row.update(q=q, q_uncertainty=dq, q_uncertainty_min=math.nan,
+                   Phi=q * rs[0]["Phi"] / rs[0]["q"] if rs[0]["q"] else row["Phi"],
+                   q_nu=q * (sum(scale) / len(scale)) if scale else row["q_nu"],
+                   steady=min(r["steady"] for r in rs), states=len(rs), state_chi2=chi2)
+        out.append(row)
+    return out
 
 
 def threshold_fit(theta, q_nu, sigma):
@@ -167,10 +231,10 @@ def report(path, plot):
     """A markdown table of the sweep (one row per point) and the plot: Phi against the
     force-balance Shields number, one series per model and bottom, the laws at the case's Ga."""
     from nearbedlib import bedload_laws
-    rows = read_rows(path)
+    rows = combine_states(read_rows(path))
     print("| model | bottom | flow | Theta | Theta_cfd | Phi | q_nu | q_nu / cubic | "
-          "q_nu / Ouriemi | mobile layer [D] | steady from [s] | end [s] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "q_nu / Ouriemi | mobile layer [D] | steady from [s] | end [s] | states |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         def ratio(law):
             v = float(law(r["Theta"]))
@@ -190,10 +254,12 @@ def report(path, plot):
         mobile = ("-" if math.isnan(r["h_mobile_D"]) or r["Phi"] < 1e-9
                   else f"{r['h_mobile_D']:.2f}")
         end = "-" if math.isnan(r["end_s"]) else f"{r['end_s']:g}"
+        states = (f"{r['states']} (chi2/dof {r['state_chi2']:.1f})"
+                  if r["states"] > 1 and not math.isnan(r["state_chi2"]) else f"{r['states']}")
         print(f"| {r['model']} | {r['bottom']} | {r['flow']} | {r['Theta']:.3f} | "
               f"{r['Theta_cfd']:.3f} | {phi} | {r['q_nu']:.3g} | "
               f"{ratio(bedload_laws.cubic2014)} | {ratio(bedload_laws.ouriemi2009)} | {mobile} | "
-              f"{steady} | {end} |")
+              f"{steady} | {end} | {states} |")
     print("\nThreshold: Ouriemi et al.'s form q_nu = a Theta (Theta^2 - Theta_c^2) fitted to the "
           "moving points (Phi > 1e-6) of each series with three or more; error of q: its blocked "
           "error, else the lower bound, else 5 %")
@@ -273,6 +339,10 @@ def main():
                     help="points run at the same time (1); --np 1 --jobs 2 uses two cores best")
     ap.add_argument("--out", default=str(environment.DATA / "bedload_sweep.csv"),
                     help="the CSV (default data/bedload_sweep.csv); rows already in it are kept")
+    ap.add_argument("--states", type=int, default=1,
+                    choices=range(1, len(bedload_runs.STATE_SHIFTS) + 1), metavar="N",
+                    help="initial states per point (1): the saved bed shifted by "
+                         f"{', '.join(f'{x:g}' for x in bedload_runs.STATE_SHIFTS)} D")
     ap.add_argument("--keep", help="run the cases here instead of a temporary directory")
     ap.add_argument("--report", action="store_true",
                     help="do not run: print the table of the CSV and write its plot")
@@ -289,6 +359,7 @@ def main():
     if args.models:
         points = [p for p in points if p[0] in args.models]
     root = args.keep or tempfile.mkdtemp(prefix="nearbed_sweep_")
+    add_new_columns(args.out)
     have = done(args.out)
     new_file = not os.path.isfile(args.out)
     with open(args.out, "a", newline="") as f:
@@ -300,12 +371,14 @@ def main():
         w = csv.DictWriter(f, fieldnames=COLUMNS)
         if new_file:
             w.writeheader()
-        todo = [p for p in points if p not in have]
+        todo = [p + (shift,) for shift in bedload_runs.STATE_SHIFTS[:args.states]
+                for p in points if p + (shift,) not in have]
 
         def run(point):
-            model, bottom, flow, theta = point
-            s, wall, case = run_point(root, model, bottom, flow, theta, args.end, args.nprocs)
-            return summary_row(s, model, bottom, flow, theta, args.end, wall, case)
+            model, bottom, flow, theta, shift = point
+            s, wall, case = run_point(root, model, bottom, flow, theta, args.end, args.nprocs,
+                                      shift)
+            return summary_row(s, model, bottom, flow, theta, args.end, wall, case, shift)
 
         # the points are independent cases: each row is written as soon as its point is done
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
@@ -314,7 +387,7 @@ def main():
                 w.writerow(row)
                 f.flush()
                 print(f"{row['model']:8s} {row['bottom']:6s} {row['flow']:4s} Theta "
-                      f"{row['Theta_target']:5g}: Phi {row['Phi']:.4g}, q_nu {row['q_nu']:.4g} "
+                      f"{row['Theta_target']:5g} shift {row['shift']:g}: Phi {row['Phi']:.4g}, q_nu {row['q_nu']:.4g} "
                       f"(+- {row['q_uncertainty']:.2g} m^2/s in q), Theta {row['Theta']:.3f} / "
                       f"{row['Theta_cfd']:.3f} (cfd), {row['wall_s']:.0f} s", flush=True)
 

@@ -8,6 +8,10 @@ from . import environment
 
 CASE = environment.CASES / "bedload"
 
+# initial states (Allrun -shift, in D: the saved bed moved along the flow by fractions of a
+# grain, so that it sits differently against the cells of every mesh), in the order taken
+STATE_SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875)
+
 # what a run writes into the case (Allrun, the solver, `nearbed transport`): left out of a copy,
 # so that a copy of a case that has been run starts afresh from the saved bed
 RUN_OUTPUTS = ("processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK",

@@ -50,10 +50,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import bedload_runs, environment
+from .timeseries import combine_estimates as combine
 
-# the initial states of --states N (Allrun -shift, in D): moved by fractions of a grain, so the
-# bed sits differently against the cells of every mesh of the benchmark
-SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875)
+SHIFTS = bedload_runs.STATE_SHIFTS     # the initial states of --states N
 TOLERANCE = 0.05        # the error criterion of the issue: within 5 % of the reference
 COVERAGE = 2.0          # an error is resolved against TOLERANCE at this many standard errors
 
@@ -145,30 +144,6 @@ def relative_error(value, error, ref, ref_error):
     ratio = value / ref
     spread = math.hypot(error / value if value else math.inf, ref_error / ref)
     return ratio - 1.0, abs(ratio) * spread
-
-
-def combine(values, errors):
-    """Inverse-variance mean of independent estimates with their standard errors: (mean,
-    error, chi2 per degree of freedom or NaN for one estimate). When the estimates scatter more
-    than their errors say (chi2 per dof > 1: here the records of different initial states, whose
-    blocking errors miss the slow drift of the bed), the error is scaled by sqrt(chi2), the
-    Particle Data Group's scale factor (Review of Particle Physics, Introduction, "Averages
-    and fits"); it is never made smaller. One estimate without an error
-    is returned as it is, error NaN; several, any without an error: the plain mean and the
-    standard error of their scatter (independent runs: a cruder error, n - 1 degrees of
-    freedom), chi2 NaN."""
-    v = np.asarray(values, dtype=float)
-    e = np.asarray(errors, dtype=float)
-    if len(v) == 0:
-        raise ValueError("no estimates to combine")
-    if not np.all(np.isfinite(e) & (e > 0)):
-        scatter = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else math.nan
-        return float(v.mean()), scatter, math.nan
-    w = 1.0 / e ** 2
-    mean = float(np.sum(w * v) / np.sum(w))
-    chi2 = float(np.sum(w * (v - mean) ** 2) / (len(v) - 1)) if len(v) > 1 else math.nan
-    scale = math.sqrt(chi2) if chi2 > 1.0 else 1.0
-    return mean, scale / math.sqrt(float(np.sum(w))), chi2
 
 
 def verdict(err, sigma, tolerance=TOLERANCE, k=COVERAGE):

@@ -30,6 +30,9 @@ Three steps, each a pure function of the samples x[0..n-1] (evenly spaced in tim
    with M >= WINDOW_C tau_int(M); its error is tau_int sqrt(2 (2 M + 1) / n) (Madras & Sokal
    1988, J. Stat. Phys. 50, 109).  var(mean) = var(x) 2 tau_int / n, so the plateau
    of step 2 also implies tau_int = (s_plateau / s_0)^2 / 2: the two are independent estimates.
+
+Means of several records (runs from different initial states) are combined by inverse variance,
+their error scaled up where they scatter more than their errors say (combine_estimates).
 """
 import math
 from dataclasses import dataclass
@@ -205,3 +208,26 @@ def steady_state(t, x, start=None):
                        blk.error_uncertainty, blk.block_size, blk.blocks, tau * dt, dtau * dt,
                        tau_blk * dt, dt)
 
+
+def combine_estimates(values, errors):
+    """Inverse-variance mean of independent estimates with their standard errors: (mean,
+    error, chi2 per degree of freedom or NaN for one estimate). When the estimates scatter more
+    than their errors say (chi2 per dof > 1: records of q from different initial states, whose
+    blocking errors miss the slow drift of the bed), the error is scaled by sqrt(chi2), the
+    Particle Data Group's scale factor (Review of Particle Physics, Introduction, "Averages
+    and fits"); it is never made smaller. One estimate without an error
+    is returned as it is, error NaN; several, any without an error: the plain mean and the
+    standard error of their scatter (independent runs: a cruder error, n - 1 degrees of
+    freedom), chi2 NaN."""
+    v = np.asarray(values, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    if len(v) == 0:
+        raise ValueError("no estimates to combine")
+    if not np.all(np.isfinite(e) & (e > 0)):
+        scatter = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else math.nan
+        return float(v.mean()), scatter, math.nan
+    w = 1.0 / e ** 2
+    mean = float(np.sum(w * v) / np.sum(w))
+    chi2 = float(np.sum(w * (v - mean) ** 2) / (len(v) - 1)) if len(v) > 1 else math.nan
+    scale = math.sqrt(chi2) if chi2 > 1.0 else 1.0
+    return mean, scale / math.sqrt(float(np.sum(w))), chi2

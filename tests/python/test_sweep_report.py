@@ -117,3 +117,48 @@ def test_the_coupling_interval_is_read_from_the_run_parameters(tmp_path):
     assert sweep.run_parameter(str(tmp_path), "dt") == 1e-5
     assert math.isnan(sweep.run_parameter(str(tmp_path), "mesh"))
     assert math.isnan(sweep.run_parameter(None, "couple"))
+
+
+def test_states_of_a_point_are_combined_with_their_scatter(tmp_path, capsys):
+    """Two initial states of one point whose q differ by 10 % with 1 % blocking errors (chi2/dof
+    = 45: the bed's drift between records, docs/validation.md): one table row with the
+    inverse-variance mean and its error scaled by sqrt(chi2/dof) (timeseries.combine_estimates);
+    the other point keeps its own row."""
+    a = sweep.summary_row(summary(0.3, 6.0e-6, 6.0e-8, True), "A2", "rough", "open", 0.3, 10, 1)
+    b = sweep.summary_row(summary(0.3, 6.6e-6, 6.6e-8, True), "A2", "rough", "open", 0.3, 10, 1,
+                          shift=0.5)
+    c = sweep.summary_row(summary(0.5, 3.0e-5, 3.0e-7, True), "A2", "rough", "open", 0.5, 10, 1)
+    rows = sweep.combine_states([dict(a), dict(b), dict(c)])
+    assert [r["states"] for r in rows] == [2, 1]
+    w = np.array([1 / 6.0e-8 ** 2, 1 / 6.6e-8 ** 2])
+    mean = float(np.sum(w * [6.0e-6, 6.6e-6]) / w.sum())
+    chi2 = float(np.sum(w * (np.array([6.0e-6, 6.6e-6]) - mean) ** 2))
+    assert rows[0]["q"] == pytest.approx(mean) and rows[0]["state_chi2"] == pytest.approx(chi2)
+    assert rows[0]["q_uncertainty"] == pytest.approx(math.sqrt(chi2 / w.sum()))
+    assert rows[0]["Phi"] == pytest.approx(mean * 8.2e3)
+    assert rows[1]["q"] == 3.0e-5 and rows[1]["states"] == 1
+    path = tmp_path / "sweep.csv"
+    write(path, [a, b, c])
+    sweep.report(str(path), str(tmp_path / "sweep.png"))
+    lines = [l for l in capsys.readouterr().out.splitlines() if l.startswith("| A2")]
+    assert len(lines) == 2 and f"| 2 (chi2/dof {chi2:.1f}) |" in lines[0]
+    assert f"+- {100 * math.sqrt(chi2 / w.sum()) / mean:.2g} %" in lines[0]
+
+
+def test_an_older_csv_gets_the_new_columns_before_rows_are_appended(tmp_path):
+    """A sweep CSV of before the shift column is rewritten with every column (its rows and
+    comment kept, shift read as 0), so that the rows of --states line up under the header; the
+    point it holds counts as done for shift 0 only."""
+    old = [c for c in sweep.COLUMNS if c != "shift"]
+    row = sweep.summary_row(summary(0.3, 6.0e-6, 1.2e-7, True), "A2", "rough", "open", 0.3, 10, 1)
+    path = tmp_path / "old.csv"
+    write(path, [row], columns=old)
+    sweep.add_new_columns(str(path))
+    text = path.read_text().splitlines()
+    assert text[0] == "# a comment line" and text[1].split(",") == sweep.COLUMNS
+    r, = sweep.read_rows(str(path))
+    assert r["shift"] == 0.0 and r["q"] == 6.0e-6
+    assert sweep.done(str(path)) == {("A2", "rough", "open", 0.3, 0.0)}
+    before = path.read_text()
+    sweep.add_new_columns(str(path))                  # already current: unchanged
+    assert path.read_text() == before
