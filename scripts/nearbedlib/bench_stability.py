@@ -99,6 +99,7 @@ RHO_F, NU_WATER, G = 1000.0, 1e-6, 9.81
 PACKED_THETA = 0.05       # Shields number of the packed bed: below every law's threshold
 PACKED_END = 3.0          # simulated seconds (the oscillation at relaxation 5.5 shows in 1 s)
 PACKED_PHI_RMS = 1e-3     # rms of Phi(t) over the second half beyond which the bed moved
+COUPLING_RELAXATION_LIMIT = 0.7   # the coupling's warning (kRelaxationLimit, nearbedCoupling.C)
 
 
 # ------------------------------------------------------------------------------ classification
@@ -639,8 +640,9 @@ SWEEP = dict(
     coupled_density_ratios=(1.05, 2.5, 8.0),
     coupled_cells=(1.0, 2.0, 3.0),            # cell size in D
     # the packed bed: DEM steps per fluid step of each law (dt 1e-5 s): relaxation numbers
-    # 0.55 to 5.5 for ewy, 0.66 to 2 for A2
-    packed=(("ewy", (5, 10, 20, 30, 50)), ("A2", (50, 100, 150))),
+    # 0.51 to 6 for ewy, 0.62 to 1.9 for A2
+    packed=(("ewy", (5, 10, 15, 20, 30, 50)), ("A2", (50, 75, 100, 150)), ("A1", (50, 75)),
+            ("standard", (50, 75, 100))),
 )
 # the denser grid of --full (about 4 times the runs of SWEEP: for a quiet machine)
 FULL = dict(
@@ -652,7 +654,8 @@ FULL = dict(
     coupled_ratios=(0.1, 0.2, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 1.5, 2.5, 8.0),
     coupled_cells=(1.0, 1.5, 2.0, 3.0),
-    packed=(("ewy", (5, 10, 15, 20, 25, 30, 40, 50)), ("A2", (50, 75, 100, 150, 200))),
+    packed=(("ewy", (5, 10, 15, 20, 25, 30, 40, 50)), ("A2", (40, 50, 60, 75, 100, 150, 200)),
+            ("A1", (40, 50, 60, 75, 100)), ("standard", (40, 50, 60, 75, 100, 150))),
 )
 QUICK = dict(ratios=(0.1, 0.7, 3.0), density_ratios=(2.5,), free_density_ratios=(2.5,),
              reynolds=(10.0,),
@@ -885,9 +888,8 @@ def _panels(rows):
                         "cells per D", lambda r: r["cells_per_d"] * offset(r), ticks, "coupled"))
     sel = lambda r: r["scenario"] == "packedbed"
     if any(sel(r) for r in rows):
-        out.append((f"packed bed at Theta {PACKED_THETA:g} (" +
-                    ", ".join(sorted({r['model'] for r in rows if sel(r)})) +
-                    "): relaxation number", sel, "dt_f / tau (coupling record)",
+        out.append((f"packed bed, Theta {PACKED_THETA:g}: relaxation number", sel,
+                    "dt_f / tau (coupling record)",
                     lambda r: r["h_ref"], [0.3, 1.0, 3.0, 10.0], "packedbed"))
     return out
 
@@ -911,7 +913,8 @@ def _theory(ax, kind, scheme):
             if kind == "settle":
                 ax.plot(k / ((1 + s) * a), res, "m" + ls, lw=0.8, label=f"h (1+s) = {k}")
     elif kind == "packedbed":
-        ax.axhline(1.0, color="k", ls="--", lw=0.8, label="the coupling's limit")
+        ax.axhline(COUPLING_RELAXATION_LIMIT, color="k", ls="--", lw=0.8,
+                   label="the coupling's warning")
     elif scheme != "exponential" and (kind == "bed" or scheme == "frozen"):
         a = wall_factor(0.5) if kind == "bed" else correction("standard", 10.0, COUPLED_RE)
         for k, ls in ((1, "--"), (2, "-")):
@@ -936,6 +939,10 @@ def plot_map(path, rows):
                     m, c = MARKERS[cls]
                     ax.scatter(*zip(*pts), marker=m, c=c, s=20, label=cls, lw=1.1)
             _theory(ax, kind, scheme)
+            if kind == "packedbed":       # the laws share the panel: name each point's
+                for r in rs:
+                    ax.annotate(r["model"], (r["held_over_tau_p"], y(r)), fontsize=5.5,
+                                xytext=(3, 2), textcoords="offset points")
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlim(0.015, 200)

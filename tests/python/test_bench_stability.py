@@ -246,7 +246,7 @@ def test_sweep_covers_every_scheme_and_the_parameters_of_the_issue():
                for r in rows if r["scenario"] != "packedbed")
     # the packed bed: a hindered and a wall-only law, each over several fluid steps
     packed = [r for r in rows if r["scenario"] == "packedbed"]
-    assert {r["model"] for r in packed} == {"ewy", "A2"}
+    assert {r["model"] for r in packed} == {"ewy", "A2", "A1", "standard"}
     assert all(len({r["steps_held"] for r in packed if r["model"] == m}) >= 3
                for m in ("ewy", "A2"))
 
@@ -256,6 +256,7 @@ def test_full_grid_contains_the_default_one():
     for key, values in bs.SWEEP.items():
         if key == "packed":         # per law: its fluid steps
             full = dict(bs.FULL[key])
+            assert set(dict(values)) == set(full)
             for model, couples in values:
                 assert set(couples) < set(full[model]), model
             continue
@@ -287,3 +288,14 @@ def test_csv_round_trip_and_update_of_one_scenario(tmp_path, monkeypatch):
     rows = bs.read_csv(tmp_path / "stability_map.csv")
     assert sorted((r["scenario"], r["cls"]) for r in rows) == [("coupled", "oscillating"),
                                                                ("settle", "stable")]
+
+
+def test_the_maps_coupling_limit_is_the_solvers():
+    """The map draws the coupling's relaxation-number warning; it must be the constant the
+    solver warns with (kRelaxationLimit in nearbedCoupling.C)."""
+    import re
+    from pathlib import Path
+    src = (Path(__file__).resolve().parents[2] / "cfdem_coupling" / "coupling" / "nearbedCoupling"
+           / "nearbedCoupling.C").read_text()
+    value = re.search(r"const Foam::scalar kRelaxationLimit = ([0-9.eE+-]+);", src)
+    assert value and float(value.group(1)) == bs.COUPLING_RELAXATION_LIMIT
