@@ -614,8 +614,7 @@ def run_packedbed(spec, workdir):
     return _finish(spec, code, text, [], seconds, extra)
 
 
-RUNNERS = {"coupled": lambda spec, workdir: run_coupled(spec, workdir),
-           "packedbed": lambda spec, workdir: run_packedbed(spec, workdir)}
+RUNNERS = {"coupled": run_coupled, "packedbed": run_packedbed}     # else run_dem
 
 
 def run_one(spec, workdir, keep=False):
