@@ -98,7 +98,11 @@ def bedload_settings():
             # centre needs cells of 10 grain volumes (Allrun): against divided on those cells
             Setting("centre", "void fraction", {"voidfraction": "centre", "mesh": "8x4x9"}),
             Setting("standard", "drag model", {"model": "standard"}),
-            couple(25), mesh("16x8x17"), couple(10), dem(5e-6), couple(5), couple(1)]
+            couple(25), mesh("16x8x17"), couple(10), dem(5e-6), couple(5), couple(1),
+            # the reference's cells with twice the default DEM step at the default fluid step:
+            # what the cells of 1 D cost when the DEM pays for them
+            Setting("mesh16dt2e-05", "combination", {"mesh": "16x8x17", "dt": 2e-5,
+                                                     "couple": 25})]
 
 
 AXES = ("reference", "default", "coupling interval", "DEM time step", "cells per diameter",
