@@ -10,7 +10,9 @@ transport rate is what `nearbed transport` gives: the mean over the steady part 
 MSER-5) with the blocking standard error (docs/transport.md). A setting may be run from
 several initial states (`Allrun -shift`: the saved bed moved against the cells), whose means
 are combined by inverse variance; where they scatter more than their blocking errors say (the
-bed drifts slowly: about +-9 % between 10 s records at Theta 0.3), the scatter sets the error. The error of a
+bed drifts slowly: about +-3 % between 10 s records at Theta 0.3), the scatter sets the error.
+A setting run once has as its error the spread between states pooled over the settings run
+from three or more (state_spread), where its record gives less. The error of a
 setting is q / q_ref - 1 with the uncertainty of both means (independent runs); it is
 "within" 5 % when |error| + 2 sigma < 5 %, "beyond" when |error| - 2 sigma > 5 %. Cost: the
 solver's ExecutionTime (CPU) and ClockTime (wall) from its log over its time steps (the start-up
@@ -370,17 +372,41 @@ def speedup(reference_cost, cost):
     return reference_cost / cost
 
 
+MIN_STATES_FOR_SPREAD = 3   # runs of a setting from which its scatter between states is taken
+
+
+def state_spread(groups):
+    """The relative standard deviation of q between the initial states of one setting, pooled
+    over the settings run from at least MIN_STATES_FOR_SPREAD states (each weighted by its n - 1
+    degrees of freedom): the error of a single run of any setting, where its record gives none
+    or a smaller one (the bed drifts between states more than within a record). NaN without
+    such settings."""
+    num = dof = 0.0
+    for values in groups:
+        v = np.asarray(values, float)
+        if len(v) >= MIN_STATES_FOR_SPREAD and v.mean() != 0:
+            num += (len(v) - 1) * (v.std(ddof=1) / abs(v.mean())) ** 2
+            dof += len(v) - 1
+    return math.sqrt(num / dof) if dof else math.nan
+
+
 def summarise_bedload(rows):
-    """One Summary per label (in the order of first appearance), the reference first."""
+    """One Summary per label (in the order of first appearance), the reference first. A setting
+    run once gets as its error the larger of its record's and the pooled spread between states
+    (state_spread) times q; `extra["spread"]` says which."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
+    spread = state_spread([[r["value"] for r in rows if r["label"] == label] for label in labels])
     out = []
     for label in labels:
         rs = [r for r in rows if r["label"] == label]
         mean, err, chi2 = combine([r["value"] for r in rs], [r["value_error"] for r in rs])
+        extra = {}
+        if len(rs) == 1 and math.isfinite(spread) and not spread * abs(mean) <= err:
+            err, extra["spread"] = spread * abs(mean), spread
         sim = sum(r["end_s"] for r in rs)
         out.append(Summary("bedload", label, rs[0]["axis"], rs, mean, err, chi2,
                            cpu_per_s=sum(r["cpu_s"] for r in rs) / sim,
-                           wall_per_s=sum(r["wall_s"] for r in rs) / sim))
+                           wall_per_s=sum(r["wall_s"] for r in rs) / sim, extra=extra))
     ref = next((s for s in out if s.label == "reference"), None)
     if ref is None:
         return out
@@ -479,6 +505,8 @@ def markdown(summaries):
             r = s.runs[0]
             q = (f"{s.value:.4e} +- {s.value_error:.1e}" if math.isfinite(s.value_error)
                  else f"{s.value:.4e} +- n/a")
+            if "spread" in s.extra:
+                q += " (spread of states)"
             e = (f"{_pct(s.error)} +- {100 * s.error_uncertainty:.1f} %"
                  if math.isfinite(s.error_uncertainty) else _pct(s.error))
             lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "

@@ -252,3 +252,31 @@ def test_plot_without_a_reference(tmp_path):
 def test_fastest_within_without_a_reference():
     (line,) = ba.fastest_within(ba.summarise_bedload([row("default", 1e-6, 1e-8, 20, 20)]))
     assert line.startswith("bedload: no reference run yet")
+
+
+def test_state_spread_pools_the_settings_run_from_several_states():
+    """Relative standard deviations 2 % (4 states) and 4 % (6 states), pooled by their degrees of
+    freedom 3 and 5: sqrt((3 x 0.02^2 + 5 x 0.04^2) / 8); a setting of 2 states does not count."""
+    def states(mean, rel, n):
+        x = np.linspace(-1.0, 1.0, n)
+        return mean * (1 + rel * x / x.std(ddof=1))
+    groups = [states(6e-6, 0.02, 4), states(7e-6, 0.04, 6), [1e-6, 2e-6]]
+    assert ba.state_spread(groups) == pytest.approx(math.sqrt((3 * 0.02 ** 2 + 5 * 0.04 ** 2) / 8))
+    assert math.isnan(ba.state_spread([[1e-6, 2e-6], [3e-6]]))
+
+
+def test_a_setting_run_once_gets_the_spread_of_states_as_its_error():
+    """The reference from four states (relative spread 3 %), a setting run once without a
+    blocking error: its error is 3 % of its q, and its verdict can then be resolved (here 20 %
+    off: beyond); one whose blocking error is larger keeps it."""
+    ref = [6e-6 * (1 + 0.03 * x / np.std([-1.5, -0.5, 0.5, 1.5], ddof=1))
+           for x in (-1.5, -0.5, 0.5, 1.5)]
+    rows = [row("reference", q, math.nan, 100, 100, axis="reference", shift=k / 4)
+            for k, q in enumerate(ref)]
+    rows += [row("coarse", 7.2e-6, math.nan, 10, 10, axis="cells per diameter"),
+             row("noisy", 6.0e-6, 6e-7, 10, 10, axis="cells per diameter")]
+    ref_s, coarse, noisy = ba.summarise_bedload(rows)
+    assert coarse.value_error == pytest.approx(0.03 * 7.2e-6) and coarse.extra["spread"] == pytest.approx(0.03)
+    assert coarse.verdict == "beyond"
+    assert noisy.value_error == 6e-7 and "spread" not in noisy.extra
+    assert "(spread of states)" in ba.markdown([ref_s, coarse, noisy])
