@@ -175,11 +175,17 @@ def read_rows(path):
     return rows
 
 
+def q_error(r):
+    """The error of a row's q: its blocked error, else the lower bound of it, else 5 %."""
+    return next((v for v in (r["q_uncertainty"], r["q_uncertainty_min"]) if not math.isnan(v)),
+                0.05 * abs(r["q"]))
+
+
 def combine_states(rows):
     """One row per point (model, bottom, flow, Theta_target) in the order of first appearance:
     a point run from several initial states gets the inverse-variance mean of q (its error
-    scaled up by their scatter, timeseries.combine_estimates; the lower bounds where a record
-    had no error bar, else 5 %), Phi and q_nu scaled with q, the plain mean of the other
+    scaled up by their scatter, timeseries.combine_estimates; the errors of q_error), Phi and
+    q_nu scaled with q, the plain mean of the other
     numbers; `states` counts the rows, `state_chi2` is their chi2 per degree of freedom."""
     from nearbedlib import timeseries
     groups = {}
@@ -190,9 +196,7 @@ def combine_states(rows):
         if len(rs) == 1:
             out.append(dict(rs[0], states=1, state_chi2=math.nan))
             continue
-        errors = [next((v for v in (r["q_uncertainty"], r["q_uncertainty_min"])
-                        if not math.isnan(v)), 0.05 * abs(r["q"])) for r in rs]
-        q, dq, chi2 = timeseries.combine_estimates([r["q"] for r in rs], errors)
+        q, dq, chi2 = timeseries.combine_estimates([r["q"] for r in rs], [q_error(r) for r in rs])
         row = {k: (float(sum(r[k] for r in rs) / len(rs)) if k not in TEXT_COLUMNS else rs[0][k])
                for k in COLUMNS}
         scale = [r["q_nu"] / r["q"] for r in rs if r["q"]]
@@ -270,8 +274,7 @@ def report(path, plot):
     for (model, bottom, flow), rs in sorted(series.items()):
         if len(rs) < 3:
             continue
-        sigma = [next(v for v in (r["q_uncertainty"], r["q_uncertainty_min"], 0.05 * abs(r["q"]))
-                      if not math.isnan(v)) * r["q_nu"] / r["q"] for r in rs]
+        sigma = [q_error(r) * r["q_nu"] / r["q"] for r in rs]
         a, c, dc, chi2 = threshold_fit([r["Theta"] for r in rs], [r["q_nu"] for r in rs], sigma)
         print(f"  {model}, {bottom}, {flow}: Theta_c = {c:.3f} +- {dc:.3f}, a = {a:.2f} "
               f"(Ouriemi et al.: {1 / (6 * 0.43 ** 2 * 0.55):.2f}), chi^2/dof = {chi2:.1f}, "
