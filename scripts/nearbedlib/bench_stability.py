@@ -76,7 +76,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import coupled_case, drag_law, environment
+from . import coupled_case, drag_law, environment, liggghts_input
 from .lammps_dump import DumpError, read_dump
 
 SCHEMES = ("explicit", "frozen", "exponential")
@@ -262,13 +262,7 @@ def rayleigh_time(d, rho_p, youngs, poisson):
 
 
 # ---------------------------------------------------------------------------------- scenarios
-_HEADER = """\
-units si
-atom_style sphere
-atom_modify map array sort 0 0
-boundary {boundary}
-newton off
-communicate single vel yes
+_HEADER = liggghts_input.PREAMBLE + """\
 region box block 0 {lx!r} 0 {ly!r} {zlo!r} {zhi!r} units box
 create_box 1 box
 neighbor {skin!r} {style}

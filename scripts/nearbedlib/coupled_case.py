@@ -11,7 +11,7 @@ import textwrap
 
 import numpy as np
 
-from . import environment
+from . import environment, liggghts_input
 
 HEADER = """FoamFile
 {{
@@ -182,13 +182,7 @@ create_box 1 box
                   'read_restart ${nearbed_restart}\n'
                   'label settings\n')
     write(os.path.join(root, "DEM", "in.coupled"), f"""\
-units si
-atom_style sphere
-atom_modify map array sort 0 0
-boundary {boundary}
-newton off
-communicate single vel yes
-{create}
+{liggghts_input.PREAMBLE.format(boundary=boundary)}{create}
 neighbor 0.0001 bin
 neigh_modify delay 0
 {contact_lines(contacts)}

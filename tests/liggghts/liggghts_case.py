@@ -10,18 +10,12 @@ import sys
 import textwrap
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
-from nearbedlib import environment  # noqa: E402
+from nearbedlib import environment, liggghts_input  # noqa: E402
 from nearbedlib.lammps_dump import read_dump  # noqa: E402,F401  (re-exported for the tests)
 
 # A box of the given size with the granular atom style and no contacts: the particles only feel
 # what the fixes of the test apply, so the expected forces are known in closed form.
-HEADER = """\
-units si
-atom_style sphere
-atom_modify map array sort 0 0
-boundary {boundary}
-newton off
-communicate single vel yes
+HEADER = liggghts_input.PREAMBLE + """\
 processors {processors}
 region box block {xlo} {xhi} {ylo} {yhi} {zlo} {zhi} units box
 create_box 1 box
