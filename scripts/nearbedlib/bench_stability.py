@@ -76,7 +76,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import coupled_case, drag_law, environment, liggghts_input
+from . import bedload_case, bedload_runs, coupled_case, drag_law, environment, liggghts_input
 from .lammps_dump import DumpError, read_dump
 
 SCHEMES = ("explicit", "frozen", "exponential")
@@ -467,8 +467,10 @@ def packedbed_spec(model, couple, quick=False):
     DEM steps per fluid step; the held interval and the relaxation number come from the run."""
     row = _base("packedbed", "explicit", float("nan"), float("nan"), couple, model=model,
                 source="", steps=float("nan"), h_ref=float("nan"), h_start=float("nan"))
+    # no dumped frames: the class comes from q(t) and the record (run_packedbed)
     return dict(row=row, kind="packedbed", model=model, couple=couple,
-                end=0.05 if quick else PACKED_END)
+                end=0.05 if quick else PACKED_END, mass=[], ke_ref=0.0, u_ref=1.0, f_ref=1.0,
+                target=None, start=None, component=0)
 
 
 # ----------------------------------------------------------------------------------- running
@@ -562,7 +564,6 @@ def phi_rms(t, q, scale):
 
 def run_packedbed(spec, workdir):
     """One run of the bedload case's Allrun (one rank) in workdir/case; the map's row."""
-    from . import bedload_case, bedload_runs
     case = bedload_runs.fresh_copy(os.path.join(workdir, "case"))
     args = ["-np", "1", "-model", spec["model"], "-theta", f"{PACKED_THETA:g}",
             "-couple", str(spec["couple"]), "-end", f"{spec['end']:g}"]
@@ -603,9 +604,7 @@ def run_packedbed(spec, workdir):
     except (OSError, IndexError, KeyError, ValueError, bedload_case.CaseError) as err:
         text += f"\nERROR: the packed-bed run's outputs: {err}"
         code = code or 1
-    spec = dict(spec, row=row, mass=[], ke_ref=0.0, u_ref=1.0, f_ref=1.0, target=None,
-                start=None, component=0)
-    return _finish(spec, code, text, [], seconds, extra)
+    return _finish(dict(spec, row=row), code, text, [], seconds, extra)
 
 
 RUNNERS = {"coupled": run_coupled, "packedbed": run_packedbed}     # else run_dem
