@@ -4,9 +4,10 @@ grains (in contact) under the laminar channel at Shields number 0.3, 96 D x 32 D
 Per coupling step (50 DEM steps; from the solver's record postProcessing/coupling/0/coupling.dat,
 the first `--skip` steps left out, the median of the others): the fluid step, the DEM steps and
 the coupling (fluid to particles, gather, deposit; the exchanges within them), on 1 and 2
-ranks; the bytes each rank sends per step against the particles it holds. Also the coupled step with the fluid frozen
-(frozenFluid) against LIGGGHTS alone with fix nearbed/drag on the same grains and steps (its
-Loop time; the fix then reads the analytic flow and a bed plane instead of the coupled inputs).
+ranks; the bytes each rank sends per step against the particles it holds. Also the coupled
+step with the fluid frozen (frozenFluid) against LIGGGHTS alone with fix nearbed/drag on the
+same grains and steps (its Loop time; the fix then reads the analytic flow and a bed plane
+instead of the coupled inputs).
 
     /usr/bin/python3 scripts/bench_coupling.py                   # 23 112 grains, 1 and 2 ranks
     /usr/bin/python3 scripts/bench_coupling.py --repeat 2 1 --steps 10 --nprocs 1   # a quick look

@@ -24,14 +24,14 @@ Scenarios (DEM-only with the fix's analytic fluid, then coupled with nearbedFoam
            coupling record gives the relaxation number dt_f/tau_p and the fluid's,
            dt_f sum(3 pi mu D A)/(rho_f eps V) (the largest over the cells).
   packedbed the bedload case (cases/bedload, its saved packed bed of 1 mm grains, s = 2.5,
-           nu = 1e-4 m^2/s, one rank) at Theta = PACKED_THETA, below the threshold of every law (the Shields sweep:
-           0.078 for ewy, 0.13 for A1/A2, docs/validation.md), for PACKED_END s, over the
-           fluid step (DEM steps per fluid step: -couple) for a hindered law (ewy, A up to 14
-           in the bed) and a wall-only one (A2); the coupling record gives the relaxation
-           number dt_f/tau (h_ref here: the law's tau in the packed bed, not tau_p). A bed
-           below its threshold must stay at rest: it oscillates when the rms of
-           Phi(t) = q(t)/sqrt((s-1) g D^3) over the second half of the record exceeds
-           PACKED_PHI_RMS (at rest: below 2e-4; the oscillation at relaxation 5.5: 0.06).
+           nu = 1e-4 m^2/s, one rank) at Theta = PACKED_THETA, below the threshold of every
+           law (the Shields sweep: 0.078 for ewy, 0.13 for A1/A2, docs/validation.md), for
+           PACKED_END s, over the fluid step (DEM steps per fluid step: -couple) for a hindered
+           law (ewy, A up to 14 in the bed), the wall laws (A1, A2) and standard; the coupling
+           record gives the relaxation number dt_f/tau (h_ref here: the law's tau in the packed
+           bed, not tau_p). A bed below its threshold must stay at rest: it oscillates when the
+           rms of Phi(t) = q(t)/sqrt((s-1) g D^3) over the second half of the record exceeds
+           PACKED_PHI_RMS (at rest: 2e-8 to 2.4e-4; rocking: 1.4e-3 to 0.08).
 
 Classes, the first that applies (CLASSES, classify()):
 
