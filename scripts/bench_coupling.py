@@ -1,7 +1,8 @@
 """Cost of the CFD-DEM coupling on the bedload case's bed repeated 6 x 4 times: 23 112 settled
 grains (in contact) under the laminar channel at Shields number 0.3, 96 D x 32 D, 13 056 cells.
 
-Per coupling step (50 DEM steps; from the solver's record postProcessing/coupling/0/coupling.dat,
+Per coupling step (50 DEM steps of 1e-5 s, the case's former defaults, on its cells of
+2 D x 2 D x 1 D: bedload_runs.former_defaults; from the solver's record postProcessing/coupling/0/coupling.dat,
 the first `--skip` steps left out, the median of the others): the fluid step, the DEM steps and
 the coupling (fluid to particles, gather, deposit; the exchanges within them), on 1 and 2
 ranks; the bytes each rank sends per step against the particles it holds. Also the coupled
@@ -53,7 +54,8 @@ def make(root, name, rx, ry, frozen):
 
 
 def run_coupled(case, nprocs, steps):
-    out = bedload_runs.run_allrun(case, ["-np", str(nprocs), "-end", repr(steps * DT_FLUID)])
+    out = bedload_runs.run_allrun(case, ["-np", str(nprocs), "-end", repr(steps * DT_FLUID)]
+                                  + bedload_runs.former_defaults())
     if not os.path.isfile(os.path.join(case, "CFD", "postProcessing", "coupling", "0",
                                        "coupling.dat")):
         raise RuntimeError(f"{case}: the coupled run failed:\n{out.stdout[-3000:]}")

@@ -2,7 +2,8 @@
 of the transport rate of each switch (docs/benchmarks.md, "Skipping what a scene does not need").
 
 Each configuration runs a copy of cases/bedload from its saved bed with its Allrun (-end, -model,
--np); the reference does everything (static particles exchanged, every input sent, no hold of
+-np, and the settings the table was measured with: bedload_runs.former_defaults, cells of
+2 D x 2 D x 1 D, 50 DEM steps of 1e-5 s per fluid step); the reference does everything (static particles exchanged, every input sent, no hold of
 buried particles, the wall factor at every height); each other configuration turns one switch on,
 the last all of them:
 
@@ -89,7 +90,8 @@ def transport_rate(case):
 def run(case, args):
     start = time.time()
     out = bedload_runs.run_allrun(case, ["-theta", repr(args.theta), "-model", args.model,
-                                         "-end", repr(args.end), "-np", str(args.nprocs)])
+                                         "-end", repr(args.end), "-np", str(args.nprocs)]
+                                  + bedload_runs.former_defaults(args.model))
     wall = time.time() - start
     if out.returncode != 0:
         raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")

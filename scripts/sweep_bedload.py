@@ -1,8 +1,9 @@
 """Shields sweep of the coupled bedload case: transport rate against the Shields number for the
 drag laws, over the rough (frozen) and the smooth bottom, in the open channel and the closed duct.
 
-Each point runs a copy of cases/bedload with its Allrun (-theta, -model, -bed, -top, -end) and
-reads the transport analysis it writes (transport.json); the row goes to data/bedload_sweep.csv
+Each point runs a copy of cases/bedload with its Allrun (-theta, -model, -bed, -top, -end; the
+numerical settings the sweep was measured with, the case's former defaults: -mesh 8x4x17 -dt
+1e-5 -couple 50, 5 for the hindered laws, bedload_runs.former_defaults) and reads the transport analysis it writes (transport.json); the row goes to data/bedload_sweep.csv
 as soon as the point is done, so an interrupted sweep resumes where it stopped (points already in
 the file are not run again). Columns: model, bottom, flow, Theta (force balance), Phi, q_nu, Ga,
 Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd, q (m^2/s),
@@ -95,6 +96,7 @@ def run_point(root, model, bottom, flow, theta, end, nprocs, shift=0.0):
     out = bedload_runs.run_allrun(case, ["-theta", repr(theta), "-model", model,
                                          "-bed", BEDS[bottom], "-top", FLOWS[flow],
                                          "-end", repr(end), "-np", str(nprocs)]
+                                  + bedload_runs.former_defaults(model)
                                   + (["-shift", f"{shift:g}"] if shift else []))
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")

@@ -12,6 +12,21 @@ CASE = environment.CASES / "bedload"
 # grain, so that it sits differently against the cells of every mesh), in the order taken
 STATE_SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875)
 
+# The case's defaults before cells of 1 D (2 D x 2 D x 1 D cells, a DEM step of 1e-5 s, 50 DEM
+# steps per fluid step, 5 for the hindered laws: docs/benchmarks.md, "Run time against error").
+# The Shields sweep and the coupling, skip and packed-bed benchmarks were measured with them and
+# pass them, so that a new point is comparable with the committed ones.
+HINDERED_MODELS = ("ewy", "difelice")
+
+
+def former_defaults(model=None, couple=True):
+    """Allrun's options of the former defaults (without -couple when couple is False)."""
+    args = ["-mesh", "8x4x17", "-dt", "1e-5"]
+    if couple:
+        args += ["-couple", "5" if model in HINDERED_MODELS else "50"]
+    return args
+
+
 # what a run writes into the case (Allrun, the solver, `nearbed transport`): left out of a copy,
 # so that a copy of a case that has been run starts afresh from the saved bed
 RUN_OUTPUTS = ("processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "restart", "VTK",

@@ -32,7 +32,7 @@ are made from the ledger (`--report` makes them without running).
 
     nice -n 10 scripts/nearbed bench accuracy                    # everything (hours)
     scripts/nearbed bench accuracy --part fixed                  # the fixed sphere (minutes)
-    scripts/nearbed bench accuracy --only default couple100      # some settings
+    scripts/nearbed bench accuracy --only default base couple100 # some settings
     scripts/nearbed bench accuracy --part bedload --end 0.2 --states 1   # bedload costs only
     scripts/nearbed bench accuracy --report                      # table and plot only
     scripts/nearbed bench accuracy --quick --out-dir /tmp/x      # smoke test (a minute)
@@ -60,8 +60,12 @@ COVERAGE = 2.0          # an error is resolved against TOLERANCE at this many st
 
 # Allrun's defaults (cases/bedload/Allrun): an option is passed only where a setting differs,
 # so the default setting is the case's default run exactly
-ALLRUN_DEFAULTS = {"couple": 50, "dt": 1e-5, "mesh": "8x4x17", "voidfraction": "divided",
+ALLRUN_DEFAULTS = {"couple": 25, "dt": 2e-5, "mesh": "16x8x17", "voidfraction": "divided",
                    "model": "A2"}
+# the base that the axes vary one factor at a time: the case's former defaults (cells of
+# 2 D x 2 D x 1 D, a DEM step of tHertz/29, a fluid step of 50 DEM steps), which the
+# benchmark found 11 % above the reference and replaced by the combination `default`
+BASE = {"couple": 50, "dt": 1e-5, "mesh": "8x4x17"}
 BOX_D = (16, 8, 17)     # the case's box in grain diameters (blockMeshDict, D = 1 mm)
 
 
@@ -79,35 +83,40 @@ class Setting:
 
 def bedload_settings():
     """The reference (the finest settings that the budget allows: cells of 1 D, a DEM step of
-    tHertz/57, a fluid step of 10 DEM steps, dt_f/tau_p = 0.036), the case's defaults, one
-    axis at a time from the defaults, and a combination. The DEM-step axis keeps the fluid step
-    (5e-4 s), the coupling-interval axis the DEM step (1e-5 s)."""
+    tHertz/57, a fluid step of 10 DEM steps, dt_f/tau_p = 0.036), the case's defaults (cells
+    of 1 D, tHertz/14, 25 DEM steps: dt_f = 5e-4 s), the base (the former defaults), one axis
+    at a time from the base, the combination `fast`, and the defaults on cells of half their
+    height. The DEM-step axis keeps the base's fluid step (5e-4 s), the coupling-interval axis
+    its DEM step (1e-5 s)."""
+    def base(label, axis, shifts=(0.0,), **change):
+        return Setting(label, axis, dict(BASE, **change), shifts)
+
     def dem(dt):
-        return Setting(f"dt{dt:g}", "DEM time step", {"dt": dt, "couple": round(5e-4 / dt)})
+        return base(f"dt{dt:g}", "DEM time step", dt=dt, couple=round(5e-4 / dt))
 
     def couple(n):
-        return Setting(f"couple{n}", "coupling interval", {"couple": n})
+        return base(f"couple{n}", "coupling interval", couple=n)
 
     def mesh(m):
-        return Setting(f"mesh{m}", "cells per diameter", {"mesh": m})
-    # in the order they run: the reference and the defaults, the candidate for faster defaults
-    # (twice the DEM step and twice the fluid step of the defaults), then roughly by cost
+        return base(f"mesh{m}", "cells per diameter", mesh=m)
+    # in the order they run: the reference, the defaults and the base, the combination of
+    # twice the DEM step and twice the fluid step of the base, then roughly by cost
     return [Setting("reference", "reference",
                     {"couple": 10, "dt": 5e-6, "mesh": "16x8x17"}, (0.0, 0.5)),
             Setting("default", "default", {}, (0.0, 0.5)),
-            Setting("fast", "combination", {"dt": 2e-5, "couple": 50}, (0.0, 0.5)),
+            base("base", "base", (0.0, 0.5)),
+            base("fast", "combination", (0.0, 0.5), dt=2e-5),
             couple(100), dem(5e-5), dem(2e-5), mesh("5x3x6"), mesh("8x4x9"),
             # centre needs cells of 10 grain volumes (Allrun): against divided on those cells
-            Setting("centre", "void fraction", {"voidfraction": "centre", "mesh": "8x4x9"}),
-            Setting("standard", "drag model", {"model": "standard"}),
+            base("centre", "void fraction", voidfraction="centre", mesh="8x4x9"),
+            base("standard", "drag model", model="standard"),
             couple(25), mesh("16x8x17"), couple(10), dem(5e-6), couple(5), couple(1),
-            # the reference's cells with twice the default DEM step at the default fluid step:
-            # what the cells of 1 D cost when the DEM pays for them
-            Setting("mesh16dt2e-05", "combination", {"mesh": "16x8x17", "dt": 2e-5,
-                                                     "couple": 25})]
+            # the defaults' cells halved in height (0.95 grain volumes): is q converged in the
+            # cells of the reference and of the defaults?
+            Setting("mesh16x8x34", "cells per diameter", {"mesh": "16x8x34"})]
 
 
-AXES = ("reference", "default", "coupling interval", "DEM time step", "cells per diameter",
+AXES = ("reference", "default", "base", "coupling interval", "DEM time step", "cells per diameter",
         "void fraction", "drag model", "combination")
 
 

@@ -24,7 +24,8 @@ Scenarios (DEM-only with the fix's analytic fluid, then coupled with nearbedFoam
            coupling record gives the relaxation number dt_f/tau_p and the fluid's,
            dt_f sum(3 pi mu D A)/(rho_f eps V) (the largest over the cells).
   packedbed the bedload case (cases/bedload, its saved packed bed of 1 mm grains, s = 2.5,
-           nu = 1e-4 m^2/s, one rank) at Theta = PACKED_THETA, below the threshold of every
+           nu = 1e-4 m^2/s, one rank, on the settings the map was measured with: cells of
+           2 D x 2 D x 1 D and a DEM step of 1e-5 s) at Theta = PACKED_THETA, below the threshold of every
            law (the Shields sweep: 0.078 for ewy, 0.13 for A1/A2, docs/validation.md), for
            PACKED_END s, over the fluid step (DEM steps per fluid step: -couple) for a hindered
            law (ewy, A up to 14 in the bed), the wall laws (A1, A2) and standard; the coupling
@@ -567,6 +568,7 @@ def run_packedbed(spec, workdir):
     case = bedload_runs.fresh_copy(os.path.join(workdir, "case"))
     args = ["-np", "1", "-model", spec["model"], "-theta", f"{PACKED_THETA:g}",
             "-couple", str(spec["couple"]), "-end", f"{spec['end']:g}"]
+    args += bedload_runs.former_defaults(couple=False)
     t0 = time.time()
     try:
         proc = bedload_runs.run_allrun(case, args, timeout=3600)
@@ -631,7 +633,8 @@ SWEEP = dict(
     coupled_ratios=(0.1, 0.3, 1.0, 3.0, 10.0, 30.0),
     coupled_density_ratios=(1.05, 2.5, 8.0),
     coupled_cells=(1.0, 2.0, 3.0),            # cell size in D
-    # the packed bed: DEM steps per fluid step of each law (dt 1e-5 s): relaxation numbers
+    # the packed bed: DEM steps per fluid step of each law (dt 1e-5 s, cells of 2 D x 2 D x 1 D:
+    # bedload_runs.former_defaults, the map's settings): relaxation numbers
     # 0.51 to 6 for ewy, 0.62 to 1.9 for A2
     packed=(("ewy", (5, 10, 15, 20, 30, 50)), ("A2", (50, 75, 100, 150)), ("A1", (50, 75)),
             ("standard", (50, 75, 100))),

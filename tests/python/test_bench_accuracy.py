@@ -3,10 +3,13 @@ against the reference with its uncertainty, the combination of runs from several
 the 5 % verdict, the Pareto front, the per-setting summary of a ledger, and the Allrun
 arguments of a setting. Known inputs, values worked by hand."""
 import math
+import os
+import re
 
 import numpy as np
 import pytest
 
+from nearbedlib import bedload_runs, environment
 from nearbedlib import bench_accuracy as ba
 
 
@@ -155,15 +158,38 @@ def test_fastest_within():
 def test_allrun_arguments():
     default = ba.Setting("default", "default", {})
     assert ba.allrun_arguments(default, 0.0, 15) == ["-np", "1", "-end", "15"]
-    dt = ba.Setting("dt2e-05", "DEM time step", {"dt": 2e-5, "couple": 25})
-    assert ba.allrun_arguments(dt, 0.5, 12.5) == ["-np", "1", "-end", "12.5", "-couple", "25",
-                                                  "-dt", "2e-05", "-shift", "0.5"]
+    dt = ba.Setting("dt5e-06", "DEM time step", {"dt": 5e-6, "couple": 100})
+    assert ba.allrun_arguments(dt, 0.5, 12.5) == ["-np", "1", "-end", "12.5", "-couple", "100",
+                                                  "-dt", "5e-06", "-shift", "0.5"]
     # a value equal to Allrun's default is not passed: the run is the case's default run
-    same = ba.Setting("same", "x", {"couple": 50, "mesh": "8x4x17", "model": "A2"})
+    same = ba.Setting("same", "x", {"couple": 25, "mesh": "16x8x17", "model": "A2"})
     assert ba.allrun_arguments(same, 0.0, 6) == ["-np", "1", "-end", "6"]
-    mesh = ba.Setting("m", "x", {"mesh": "16x8x17", "voidfraction": "centre", "model": "ewy"})
-    assert ba.allrun_arguments(mesh, 0.0, 6)[4:] == ["-mesh", "16x8x17", "-voidfraction",
+    mesh = ba.Setting("m", "x", {"mesh": "8x4x9", "voidfraction": "centre", "model": "ewy"})
+    assert ba.allrun_arguments(mesh, 0.0, 6)[4:] == ["-mesh", "8x4x9", "-voidfraction",
                                                      "centre", "-model", "ewy"]
+    # the axes vary the base (the former defaults) one factor at a time: all three passed
+    couple = next(s for s in ba.bedload_settings() if s.label == "couple100")
+    assert ba.allrun_arguments(couple, 0.0, 6)[4:] == ["-couple", "100", "-dt", "1e-05",
+                                                       "-mesh", "8x4x17"]
+
+
+def test_allrun_defaults_are_the_cases():
+    """ALLRUN_DEFAULTS is what cases/bedload/Allrun runs without options (its defaults line and
+    its coupling interval for A2), and bedload_runs.former_defaults is the base of the axes."""
+    allrun = open(os.path.join(environment.CASES, "bedload", "Allrun")).read()
+    line = re.search(r"^couple=\"\"; dt=(\S+); mesh=(\S+); voidfraction=(\w+);", allrun, re.M)
+    assert line, "the defaults line of cases/bedload/Allrun"
+    assert float(line.group(1)) == ba.ALLRUN_DEFAULTS["dt"]
+    assert line.group(2) == ba.ALLRUN_DEFAULTS["mesh"]
+    assert line.group(3) == ba.ALLRUN_DEFAULTS["voidfraction"]
+    assert re.search(r"^theta=.*; model=A2;", allrun, re.M)
+    rule = re.search(r"ewy\|difelice\) couple=(\d+) ;; \*\) couple=(\d+) ;;", allrun)
+    assert rule and int(rule.group(2)) == ba.ALLRUN_DEFAULTS["couple"]
+    former = bedload_runs.former_defaults("A2")
+    assert former[:3] == ["-mesh", ba.BASE["mesh"], "-dt"] and former[4] == "-couple"
+    assert float(former[3]) == ba.BASE["dt"] and int(former[5]) == ba.BASE["couple"]
+    assert bedload_runs.former_defaults("ewy")[-1] == "5"
+    assert "-couple" not in bedload_runs.former_defaults("A2", couple=False)
 
 
 def test_cells_per_diameter():
