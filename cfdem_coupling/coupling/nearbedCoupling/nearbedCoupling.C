@@ -393,7 +393,7 @@ Foam::nearbedCoupling::nearbedCoupling
             << " (smallest cell over largest particle)";
         if (ratio < kCellParticleVolumeLimit)
         {
-            Info<< ": below " << kCellParticleVolumeLimit;
+            Info<< ": below " << kCellParticleVolumeLimit << endl;
             WarningInFunction
                 << "cells smaller than " << kCellParticleVolumeLimit
                 << " particle volumes: the void fraction follows the mesh "
