@@ -89,12 +89,10 @@ def transport_rate(case):
 
 def run(case, args):
     start = time.time()
-    out = bedload_runs.run_allrun(case, ["-theta", repr(args.theta), "-model", args.model,
-                                         "-end", repr(args.end), "-np", str(args.nprocs)]
-                                  + bedload_runs.former_defaults(args.model))
+    bedload_runs.run_allrun(case, ["-theta", repr(args.theta), "-model", args.model,
+                                     "-end", repr(args.end), "-np", str(args.nprocs)]
+                            + bedload_runs.former_defaults(args.model), check=True)
     wall = time.time() - start
-    if out.returncode != 0:
-        raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")
     rec = cc.read_record(case)
     impulse, fluid, open_ = cc.momentum_vectors(rec)
     closure = float(np.abs(fluid + impulse - open_).max() / np.abs(impulse).max())

@@ -97,11 +97,11 @@ def run_point(root, model, bottom, flow, theta, end, nprocs, shift=0.0):
                                          "-bed", BEDS[bottom], "-top", FLOWS[flow],
                                          "-end", repr(end), "-np", str(nprocs)]
                                   + bedload_runs.former_defaults(model)
-                                  + (["-shift", f"{shift:g}"] if shift else []))
+                                  + (["-shift", f"{shift:g}"] if shift else []), check=True)
     wall = time.time() - start
     summary = os.path.join(case, "transport.json")
-    if out.returncode != 0 or not os.path.isfile(summary):
-        raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")
+    if not os.path.isfile(summary):
+        raise RuntimeError(f"{case}: Allrun wrote no transport.json:\n{out.stdout[-3000:]}")
     with open(summary) as f:
         s = json.load(f)
     return s, wall, case

@@ -464,6 +464,9 @@ def _statistics_summary(res):
                     "tau_int_blocking_s": st.tau_int_blocking})
     else:
         out.update({"q_uncertainty": None, "tau_int_s": None})
+        if res.start_is_steady:     # steady, but blocking found no plateau: a lower bound
+            bound = timeseries.blocking_lower_bound(res.q[res.start:])
+            out["q_uncertainty_min"] = bound if np.isfinite(bound) else None
     return out
 
 

@@ -49,14 +49,18 @@ def allrun_environment():
     return env
 
 
-def run_allrun(case, args, log=None, timeout=None):
+def run_allrun(case, args, log=None, timeout=None, check=False):
     """Run case/Allrun with args; its output goes to the file log (or is captured). Returns the
-    CompletedProcess (not checked: the caller says what a failure means)."""
+    CompletedProcess; with check, a failed run (captured output) raises RuntimeError with the
+    tail of its output, else the caller says what a failure means."""
     cmd = [os.path.join(case, "Allrun")] + [str(a) for a in args]
     if log is None:
-        return subprocess.run(cmd, env=allrun_environment(), stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, universal_newlines=True,
-                              errors="replace", timeout=timeout)
+        out = subprocess.run(cmd, env=allrun_environment(), stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, universal_newlines=True,
+                             errors="replace", timeout=timeout)
+        if check and out.returncode != 0:
+            raise RuntimeError(f"{case}: Allrun failed ({out.returncode}):\n{out.stdout[-3000:]}")
+        return out
     with open(log, "w") as out:
         return subprocess.run(cmd, env=allrun_environment(), stdout=out,
                               stderr=subprocess.STDOUT, timeout=timeout)

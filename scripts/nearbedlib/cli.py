@@ -84,6 +84,11 @@ def _averaging_line(res):
                 f"{st.tau_int_blocking:.3g} s)")
     state = ("steady from t = {:.3f} s, NO ERROR ESTIMATE" if res.start_is_steady else
              "NOT STEADY, mean from t = {:.3f} s").format(t_from)
+    bound = res.summary.get("q_uncertainty_min") if res.summary else None
+    if bound is not None:
+        # the blocked error still grows at the largest block: the error is at least that;
+        # independent records (Allrun -shift) give it
+        state += f": at least +- {bound:.1e} by blocking"
     return (f"  transport rate   q     = {_pm(res.q_mean, None, '.4e')} m^2/s ({state}; "
             f"{len(res.t) - res.start} frames)")
 
