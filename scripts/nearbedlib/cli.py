@@ -165,7 +165,8 @@ def _report_coupled(args, res):
     print(f"  particle Reynolds Re_p = {sm['Re_p']:.4g} (shear rate at the bed times D^2 / nu)")
     print(f"  bulk Reynolds    Re_b  = {sm['Re_bulk']:.4g}, Froude number Fr = {sm['Fr']:.3g}")
     print(f"  drag on grains   {'n/a' if drag is None else f'{drag:.4e}'} Pa per bed area "
-          f"(coupling record), {sm['drag_fluid_balance_Pa']:.4e} Pa (fluid momentum balance)")
+          f"(coupling record), {sm['drag_fluid_balance_Pa']:.4e} Pa (fluid momentum balance: "
+          f"the drag and the pressure's force on the grains)")
     print("  laws at Theta:   " + ", ".join(f"{bedload_laws.LAWS[n].label} q_nu = {v:.3e}"
                                            for n, v in law_values.items()))
     return files
