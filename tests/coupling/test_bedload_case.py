@@ -3,8 +3,8 @@ of motion: Shields number 0.05, where laminar bedload does not move (threshold a
 fresh bed: Ouriemi, Aussillous & Guazzelli 2009; Charru, Mouilleron & Eiff 2004). Over a short
 run no grain is lost, the grains' volume in the void fraction is theirs every step, the fluid
 receives minus the grains' drag impulse (the last step's open part aside), and the transport
-rate vanishes: below 1 % of the rate the same case gives at Shields number 0.3 (6.8e-6 m^2/s,
-docs/validation.md)."""
+rate vanishes: below 1 % of the rate the same case gives at Shields number 0.3 (6.2e-6 m^2/s
+on its defaults, the mean of 16 initial states: docs/benchmarks.md, "Run time against error")."""
 import math
 import os
 import shutil
@@ -44,4 +44,4 @@ def test_below_threshold_nothing_moves(tmp_path):
         q.append(np.sum(4 / 3 * math.pi * fr["radius"][mobile] ** 3 * fr["vx"][mobile]) / (lx * ly))
     q_mean = float(np.mean(q))
     print(f"Theta 0.05: q = {q_mean:.3e} m^2/s over the second half ({len(q)} frames)")
-    assert abs(q_mean) < 0.01 * 6.8e-6
+    assert abs(q_mean) < 0.01 * 6.2e-6
