@@ -64,7 +64,7 @@ ALLRUN_DEFAULTS = {"couple": 25, "dt": 2e-5, "mesh": "16x8x17", "voidfraction": 
                    "model": "A2"}
 # the base that the axes vary one factor at a time: the case's former defaults (cells of
 # 2 D x 2 D x 1 D, a DEM step of tHertz/29, a fluid step of 50 DEM steps), which the
-# benchmark found 11 % above the reference and replaced by the combination `default`
+# benchmark found 9 % above the reference and replaced by the combination `default`
 BASE = {"couple": 50, "dt": 1e-5, "mesh": "8x4x17"}
 BOX_D = (16, 8, 17)     # the case's box in grain diameters (blockMeshDict, D = 1 mm)
 
