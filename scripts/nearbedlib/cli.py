@@ -136,7 +136,7 @@ def _report_coupled(args, res):
     files = [os.path.join(args.case, n) for n in
              ("transport.png", "transport_profiles.png", "transport_laws.png")]
     plots.plot_transport_series(files[0], res.t, res.q, t_from, res.q_mean, err,
-                                st is not None, title)
+                                res.start_is_steady, title, sm.get("q_uncertainty_min"))
     g, fl = res.grains, res.fluid
     plots.plot_profiles(files[1], g["zc"], g["phi"], g["phi_mobile"], g["u_p"], fl.centres,
                         fl.u, fl.eps, g["z_bed"], g["h_mobile"], d,

@@ -6,15 +6,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def _q_panel(ax, t, q, t_from, q_mean, q_err, steady):
-    """q(t) with the averaging window, its mean and (steady) its uncertainty."""
+def _q_panel(ax, t, q, t_from, q_mean, q_err, steady, q_err_min=None):
+    """q(t) with the averaging window, its mean and (steady) its uncertainty, or the lower
+    bound of it where blocking finds no plateau."""
     ax.plot(t, q, lw=1, label="q(t)")
     label = "steady from" if steady else "averaged from (not steady)"
     ax.axvline(t_from, color="g" if steady else "r", ls=":", lw=1.5,
                label=f"{label} t = {t_from:.3g} s")
     window = t >= t_from
     ax.plot(t[window], np.full(window.sum(), q_mean), "k--", lw=1,
-            label=f"mean {q_mean:.3e}" + (f" $\\pm$ {q_err:.1e}" if q_err is not None else ""))
+            label=f"mean {q_mean:.3e}" + (f" $\\pm$ {q_err:.1e}" if q_err is not None else
+                                          f" (error at least {q_err_min:.1e})"
+                                          if q_err_min is not None else ""))
     if q_err is not None:
         ax.fill_between(t[window], q_mean - q_err, q_mean + q_err, color="k", alpha=0.2, lw=0)
     ax.set_xlabel("time t (s)")
@@ -44,10 +47,10 @@ def plot_bedload(path, t, q, q_mean, z, vx, zflow, depth, u_of_z, title, t_from=
     plt.close(fig)
 
 
-def plot_transport_series(path, t, q, t_from, q_mean, q_err, steady, title):
+def plot_transport_series(path, t, q, t_from, q_mean, q_err, steady, title, q_err_min=None):
     """q(t) of a coupled run with the detected steady start, the mean and its uncertainty."""
     fig, ax = plt.subplots(figsize=(7, 4))
-    _q_panel(ax, np.asarray(t), np.asarray(q), t_from, q_mean, q_err, steady)
+    _q_panel(ax, np.asarray(t), np.asarray(q), t_from, q_mean, q_err, steady, q_err_min)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
