@@ -1,9 +1,10 @@
 """Cost of the CFD-DEM coupling on the bedload case's bed repeated 6 x 4 times: 23 112 settled
 grains (in contact) under the laminar channel at Shields number 0.3, 96 D x 32 D, 13 056 cells.
 
-Per coupling step (50 DEM steps of 1e-5 s, the case's former defaults, on its cells of
-2 D x 2 D x 1 D: bedload_runs.former_defaults; from the solver's record postProcessing/coupling/0/coupling.dat,
-the first `--skip` steps left out, the median of the others): the fluid step, the DEM steps and
+Per coupling step (50 DEM steps of 1e-5 s on cells of 2 D x 2 D x 1 D: the case's former
+defaults, bedload_runs.former_defaults; from the solver's record
+postProcessing/coupling/0/coupling.dat, the first `--skip` steps left out, the median of the
+others): the fluid step, the DEM steps and
 the coupling (fluid to particles, gather, deposit; the exchanges within them), on 1 and 2
 ranks; the bytes each rank sends per step against the particles it holds. Also the coupled
 step with the fluid frozen (frozenFluid) against LIGGGHTS alone with fix nearbed/drag on the

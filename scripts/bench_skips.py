@@ -3,9 +3,9 @@ of the transport rate of each switch (docs/benchmarks.md, "Skipping what a scene
 
 Each configuration runs a copy of cases/bedload from its saved bed with its Allrun (-end, -model,
 -np, and the settings the table was measured with: bedload_runs.former_defaults, cells of
-2 D x 2 D x 1 D, 50 DEM steps of 1e-5 s per fluid step); the reference does everything (static particles exchanged, every input sent, no hold of
-buried particles, the wall factor at every height); each other configuration turns one switch on,
-the last all of them:
+2 D x 2 D x 1 D, 50 DEM steps of 1e-5 s per fluid step); the reference does everything (static
+particles exchanged, every input sent, no hold of buried particles, the wall factor at every
+height); each other configuration turns one switch on, the last all of them:
 
     static   couplingProperties staticParticles cached (the frozen bottom kept by the fluid side)
     inputs   allInputs no (only the inputs the drag law reads)

@@ -3,9 +3,10 @@ drag laws, over the rough (frozen) and the smooth bottom, in the open channel an
 
 Each point runs a copy of cases/bedload with its Allrun (-theta, -model, -bed, -top, -end; the
 numerical settings the sweep was measured with, the case's former defaults: -mesh 8x4x17 -dt
-1e-5 -couple 50, 5 for the hindered laws, bedload_runs.former_defaults) and reads the transport analysis it writes (transport.json); the row goes to data/bedload_sweep.csv
-as soon as the point is done, so an interrupted sweep resumes where it stopped (points already in
-the file are not run again). Columns: model, bottom, flow, Theta (force balance), Phi, q_nu, Ga,
+1e-5 -couple 50, 5 for the hindered laws, bedload_runs.former_defaults) and reads the
+transport analysis it writes (transport.json); the row goes to data/bedload_sweep.csv as soon
+as the point is done, so an interrupted sweep resumes where it stopped (points already in the
+file are not run again). Columns: model, bottom, flow, Theta (force balance), Phi, q_nu, Ga,
 Re_p, Re_bulk, steady_from_s, q_uncertainty, wall_s, and Theta_target, Theta_cfd, q (m^2/s),
 end_s (simulated time), steady (1: the record passed the steady-state and block-averaging tests
 of `nearbed transport`; 0: it did not, q is then the mean after steady_from_s without an error

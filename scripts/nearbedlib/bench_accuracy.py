@@ -116,8 +116,8 @@ def bedload_settings():
             Setting("mesh16x8x34", "cells per diameter", {"mesh": "16x8x34"})]
 
 
-AXES = ("reference", "default", "base", "coupling interval", "DEM time step", "cells per diameter",
-        "void fraction", "drag model", "combination")
+AXES = ("reference", "default", "base", "coupling interval", "DEM time step",
+        "cells per diameter", "void fraction", "drag model", "combination")
 
 
 def by_axis(summaries):
