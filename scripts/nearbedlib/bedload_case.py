@@ -556,7 +556,7 @@ def analyse_coupled(case, dump, steady_from=None):
         res.warnings.append(f"{record_path}: fewer than two lines at or after t = "
                             f"{t_from:.4g} s: no drag rate")
     # the fluid's own momentum balance: drive = drag on the grains + floor and lid stresses +
-    # the force of the pressure's fluctuations on the grains (-eps grad p' summed: their
+    # the force of the pressure's fluctuations on the grains (-(1 - eps) grad p' summed: their
     # pressure-gradient force beyond the mean gradient's; large where cells resolve the bed's
     # surface, docs/transport.md)
     drag_fluid = p["rho_f"] * f * float(np.sum(fl.eps) * fl.dz) - float(tau[0]) + float(tau[-1])
