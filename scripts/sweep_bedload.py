@@ -137,7 +137,8 @@ def run_parameter(case, name):
 
 
 def error_lower_bound(case, start):
-    """Lower bound of the error of q from the case's q(t) (transport.csv) after `start` [s]."""
+    """Lower bound of the error of q from the case's q(t) (transport.csv) after `start` [s]:
+    for summaries written before `nearbed transport` gave it (q_uncertainty_min)."""
     from nearbedlib import timeseries
     path = os.path.join(case, "transport.csv")
     if not os.path.isfile(path) or math.isnan(start):
@@ -148,12 +149,15 @@ def error_lower_bound(case, start):
 
 
 def summary_row(summary, model, bottom, flow, theta, end, wall, case=None, shift=0.0):
-    """The CSV row of one point from its transport summary (transport.json) and, for the lower
-    bound of the error where there is no error bar, its record (case/transport.csv)."""
+    """The CSV row of one point from its transport summary (transport.json); the lower bound of
+    the error where there is no error bar is the summary's, or from an older summary's record
+    (case/transport.csv)."""
     s = summary
     start = pick(s, "steady_from", "steady_from_s")
     error = pick(s, "q_error", "q_uncertainty")
-    bound = error_lower_bound(case, start) if case and math.isnan(error) else math.nan
+    bound = pick(s, "q_uncertainty_min") if math.isnan(error) else math.nan
+    if case and math.isnan(error) and math.isnan(bound):
+        bound = error_lower_bound(case, start)
     return dict(model=model, bottom=bottom, flow=flow, Theta_target=theta,
                 Theta=pick(s, "Theta", "shields.force_balance"),
                 Theta_cfd=pick(s, "Theta_cfd", "shields.cfd"),

@@ -89,6 +89,10 @@ def test_a_record_without_plateau_gets_a_lower_bound_of_its_error(tmp_path, caps
     assert row["q_uncertainty_min"] == pytest.approx(
         timeseries.blocking_lower_bound(q[t >= 2.7 - 1e-9]))     # from steady_from_s = 2.7
     assert row["q_uncertainty_min"] > q.std() / math.sqrt(len(q))
+    # a summary of the present `nearbed transport` carries the bound: the sweep takes it
+    given = dict(summary(0.3, float(q[t >= 0.5].mean()), None, False), q_uncertainty_min=1.5e-7)
+    assert sweep.summary_row(given, "A1", "rough", "open", 0.3, 10, 1,
+                             case=str(case))["q_uncertainty_min"] == 1.5e-7
     path = tmp_path / "sweep.csv"
     write(path, [row])
     sweep.report(str(path), str(tmp_path / "sweep.png"))
