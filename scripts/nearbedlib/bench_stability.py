@@ -26,8 +26,8 @@ Scenarios (DEM-only with the fix's analytic fluid, then coupled with nearbedFoam
   packedbed the bedload case (cases/bedload, its saved packed bed of 1 mm grains, s = 2.5,
            nu = 1e-4 m^2/s, one rank, on the settings the map was measured with: cells of
            2 D x 2 D x 1 D and a DEM step of 1e-5 s) at Theta = PACKED_THETA, below the
-           threshold of every law (the Shields sweep: 0.078 for ewy, 0.13 for A1/A2, docs/validation.md), for
-           PACKED_END s, over the fluid step (DEM steps per fluid step: -couple) for a hindered
+           threshold of every law (the Shields sweep: 0.078 for ewy, 0.13 for A1/A2,
+           docs/validation.md), for PACKED_END s, over the fluid step (DEM steps per fluid step: -couple) for a hindered
            law (ewy, A up to 14 in the bed), the wall laws (A1, A2) and standard; the coupling
            record gives the relaxation number dt_f/tau (h_ref here: the law's tau in the packed
            bed, not tau_p). A bed below its threshold must stay at rest: it oscillates when the
