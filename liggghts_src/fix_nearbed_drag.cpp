@@ -51,9 +51,13 @@ const int kChunk = 512;
 // settling speed and the largest particle speed at the run's setup.
 const double kVelocityBoundFactor = 10.0;
 
-// Global restart record: a negative tag (a window length is >= 0) marks the layout
-// {tag, window, model}; files of earlier versions hold {window} alone.
-const double kRestartTag = -1.0;
+// Global restart record: a negative tag (a window length is >= 0) marks the layout: -1
+// {tag, window, model}, -2 {tag, window, model, forces held}; files of earlier versions hold
+// {window} alone.
+const double kRestartTag = -2.0;
+
+// Per atom, the held forces: force less the fix's share (3), torque (3)
+const int kHeldForceColumns = 6;
 
 std::string format(const char *fmt, ...)
 {
@@ -120,7 +124,7 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   buoyancy_(false), vmax_given_(0.0),
   buried_(false), buried_depth_(0.0), buried_speed_(0.0), buried_every_(1),
   bed_surface_(NULL), bed_updated_step_(-1),
-  state_(NULL), window_time_(0.0), announced_(false), warned_interval_(0.0),
+  state_(NULL), held_forces_(NULL), forces_held_(false), window_time_(0.0), announced_(false), warned_interval_(0.0),
   integrated_bit_(0), moved_bit_(0), static_to_coupling_(false), buried_checked_step_(-1),
   frozen_ready_(false),
   velocity_bound_(HUGE_VAL), fluid_speed_(0.0), settling_speed_(0.0), particle_speed_(0.0),
@@ -428,6 +432,7 @@ FixNearbedDrag::~FixNearbedDrag()
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 1);
   memory->destroy(state_);
+  memory->destroy(held_forces_);
   delete bed_surface_;
   delete [] extlist;
 }
@@ -749,6 +754,7 @@ void FixNearbedDrag::setup(int)
 
 void FixNearbedDrag::post_force(int)
 {
+  forces_held_ = false;
   const bool frozen = scheme_ == law::Scheme::Frozen;
   if (run_active_) {
     if (frozen) apply_frozen_drag(Pass::Step);
@@ -1501,27 +1507,62 @@ void FixNearbedDrag::reset_impulse()
 void FixNearbedDrag::begin_input_update()
 {
   double **f = atom->f;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  const double *const *fpg = (fluid_ == FluidSource::Coupled) ? fix_fpg_->array_atom : NULL;
-  const double displaced_coeff = rho_f_ * M_PI / 6.0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!acts_on(mask[i])) continue;
-    const double *s = state_[i];
-    f[i][0] -= s[FX]; f[i][1] -= s[FY]; f[i][2] -= s[FZ];
-    if (fpg) { f[i][0] -= fpg[i][0]; f[i][1] -= fpg[i][1]; f[i][2] -= fpg[i][2]; }
-    if (buoyancy_) {
-      const double d = 2.0 * radius[i];
-      const double displaced = displaced_coeff * d * d * d;
-      f[i][0] += displaced * gravity_[0];
-      f[i][1] += displaced * gravity_[1];
-      f[i][2] += displaced * gravity_[2];
-    }
+  for (int i = 0; i < atom->nlocal; ++i) other_forces(i, f[i]);
+}
+
+//- Atom i's force f less this fix's share (drag, pressure-gradient force, buoyancy), into out
+//  (which may be f[i]): the same arithmetic for begin_input_update() and hold_forces(), so that
+//  a restored force is the one the run that goes on would have, to the bit.
+void FixNearbedDrag::other_forces(int i, double *out) const
+{
+  const double *f = atom->f[i];
+  out[0] = f[0]; out[1] = f[1]; out[2] = f[2];
+  if (!acts_on(atom->mask[i])) return;
+  const double *s = state_[i];
+  out[0] -= s[FX]; out[1] -= s[FY]; out[2] -= s[FZ];
+  if (fluid_ == FluidSource::Coupled) {
+    const double *fpg = fix_fpg_->array_atom[i];
+    out[0] -= fpg[0]; out[1] -= fpg[1]; out[2] -= fpg[2];
+  }
+  if (buoyancy_) {
+    const double d = 2.0 * atom->radius[i];
+    const double displaced = rho_f_ * M_PI / 6.0 * d * d * d;
+    out[0] += displaced * gravity_[0];
+    out[1] += displaced * gravity_[1];
+    out[2] += displaced * gravity_[2];
   }
 }
 
 void FixNearbedDrag::end_input_update()
 {
+  apply_drag(Pass::Setup);
+}
+
+void FixNearbedDrag::hold_forces()
+{
+  const double *const *torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double *h = held_forces_[i];
+    other_forces(i, h);
+    for (int d = 0; d < 3; ++d) h[3 + d] = torque ? torque[i][d] : 0.0;
+  }
+  forces_held_ = true;
+}
+
+void FixNearbedDrag::restore_forces()
+{
+  if (!forces_held_)
+    error->fix_error(FLERR, this, "restore_forces: no forces are held (hold_forces() before the "
+                                  "restart was written, and no step since)");
+  double **f = atom->f;
+  double **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double *h = held_forces_[i];
+    for (int d = 0; d < 3; ++d) {
+      f[i][d] = h[d];
+      if (torque) torque[i][d] = h[3 + d];
+    }
+  }
   apply_drag(Pass::Setup);
 }
 
@@ -1592,36 +1633,42 @@ void FixNearbedDrag::warn(const std::string &msg)
 void FixNearbedDrag::grow_arrays(int nmax)
 {
   memory->grow(state_, nmax, NCOLUMNS, "nearbed/drag:state");
+  memory->grow(held_forces_, nmax, kHeldForceColumns, "nearbed/drag:held_forces");
   array_atom = state_;
 }
 
 void FixNearbedDrag::copy_arrays(int i, int j, int)
 {
   for (int k = 0; k < NCOLUMNS; ++k) state_[j][k] = state_[i][k];
+  for (int k = 0; k < kHeldForceColumns; ++k) held_forces_[j][k] = held_forces_[i][k];
 }
 
 void FixNearbedDrag::set_arrays(int i)
 {
   for (int k = 0; k < NCOLUMNS; ++k) state_[i][k] = 0.0;
+  for (int k = 0; k < kHeldForceColumns; ++k) held_forces_[i][k] = 0.0;
 }
 
 int FixNearbedDrag::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < NCOLUMNS; ++k) buf[k] = state_[i][k];
-  return NCOLUMNS;
+  for (int k = 0; k < kHeldForceColumns; ++k) buf[NCOLUMNS + k] = held_forces_[i][k];
+  return NCOLUMNS + kHeldForceColumns;
 }
 
 int FixNearbedDrag::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < NCOLUMNS; ++k) state_[nlocal][k] = buf[k];
-  return NCOLUMNS;
+  for (int k = 0; k < kHeldForceColumns; ++k) held_forces_[nlocal][k] = buf[NCOLUMNS + k];
+  return NCOLUMNS + kHeldForceColumns;
 }
 
 int FixNearbedDrag::pack_restart(int i, double *buf)
 {
-  buf[0] = NCOLUMNS + 1;
+  buf[0] = NCOLUMNS + kHeldForceColumns + 1;
   for (int k = 0; k < NCOLUMNS; ++k) buf[k + 1] = state_[i][k];
-  return NCOLUMNS + 1;
+  for (int k = 0; k < kHeldForceColumns; ++k) buf[NCOLUMNS + 1 + k] = held_forces_[i][k];
+  return NCOLUMNS + kHeldForceColumns + 1;
 }
 
 void FixNearbedDrag::unpack_restart(int nlocal, int nth)
@@ -1629,23 +1676,28 @@ void FixNearbedDrag::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
-  // files of earlier versions hold fewer columns (no HELD): the rest start at zero
+  // files of earlier versions hold fewer columns (no HELD, no held forces): the rest start at
+  // zero
   const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
   for (int k = 0; k < NCOLUMNS; ++k) state_[nlocal][k] = (k < stored) ? extra[nlocal][m++] : 0.0;
+  const bool forces = stored == NCOLUMNS + kHeldForceColumns;
+  for (int k = 0; k < kHeldForceColumns; ++k)
+    held_forces_[nlocal][k] = forces ? extra[nlocal][m++] : 0.0;
 }
 
-int FixNearbedDrag::size_restart(int) { return NCOLUMNS + 1; }
+int FixNearbedDrag::size_restart(int) { return NCOLUMNS + kHeldForceColumns + 1; }
 
-int FixNearbedDrag::maxsize_restart() { return NCOLUMNS + 1; }
+int FixNearbedDrag::maxsize_restart() { return NCOLUMNS + kHeldForceColumns + 1; }
 
 void FixNearbedDrag::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[3] = {kRestartTag, window_time_, static_cast<double>(model_)};
+  const double list[4] = {kRestartTag, window_time_, static_cast<double>(model_),
+                          forces_held_ ? 1.0 : 0.0};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 3, fp);
+  fwrite(list, sizeof(double), 4, fp);
 }
 
 void FixNearbedDrag::restart(char *buf)
@@ -1656,6 +1708,7 @@ void FixNearbedDrag::restart(char *buf)
     return;
   }
   window_time_ = list[1];
+  forces_held_ = list[0] == kRestartTag && list[3] != 0.0;
   const int stored = static_cast<int>(list[2]);
   if (stored != static_cast<int>(model_)) {
     const char *old_model = (stored >= 0 && stored < law::kModelCount)
@@ -1669,7 +1722,7 @@ void FixNearbedDrag::restart(char *buf)
 
 double FixNearbedDrag::memory_usage()
 {
-  double bytes = static_cast<double>(atom->nmax) * NCOLUMNS * sizeof(double);
+  double bytes = static_cast<double>(atom->nmax) * (NCOLUMNS + kHeldForceColumns) * sizeof(double);
   if (bed_surface_) bytes += bed_surface_->memory_usage();
   return bytes;
 }

@@ -80,6 +80,18 @@ class FixNearbedDrag : public Fix {
   void begin_input_update();
   void end_input_update();
 
+  //- A run's setup evaluates every force again with the full-step velocities, where the run
+  //  that goes on uses the forces of its last step, evaluated with the half-step velocities
+  //  (contact damping): a setup (after write_restart, or in a resumed process) would change the
+  //  trajectory. hold_forces() keeps each atom's force less this fix's share, and its torque,
+  //  with the atom (migration and restart file alike); after the setup of a `run 0`,
+  //  restore_forces() puts them back and adds the fix's share from the present inputs, as
+  //  begin_input_update() and end_input_update() do between runs. A run's first step drops
+  //  the held forces.
+  void hold_forces();
+  bool forces_held() const { return forces_held_; }
+  void restore_forces();
+
   //- What the coupling checks the fix against
   const char *model_name() const { return nearbed::drag::model_name(model_); }
   const char *scheme_name() const { return nearbed::drag::scheme_name(scheme_); }
@@ -178,6 +190,8 @@ class FixNearbedDrag : public Fix {
   bigint bed_updated_step_;
   std::vector<int> bed_select_;
   double **state_;           // per-atom: NCOLUMNS values, see Column
+  double **held_forces_;     // per-atom: force less this fix's share, torque (hold_forces)
+  bool forces_held_;         // held_forces_ holds the forces of the present step
   double window_time_;       // time over which the impulse has been accumulated
   bool announced_;           // settings echoed to the screen
   double warned_interval_;   // interval held (dt, or the run's length with frozen) last warned about
@@ -240,6 +254,7 @@ class FixNearbedDrag : public Fix {
   void update_moved_bit();
   void update_bed_surface();
   void begin_run();
+  void other_forces(int i, double *out) const;
   void apply_drag(Pass pass);
   void apply_frozen_drag(Pass pass);
   void check_run_start();

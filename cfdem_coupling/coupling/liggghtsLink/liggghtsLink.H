@@ -68,6 +68,11 @@ public:
 
         //- Index-style variables defined before the script (-var name value)
         std::vector<std::pair<std::string, std::string>> variables;
+
+        //- The script resumes from a restart: the dumps it appends to lose
+        //  their frames from the restart's step on, which the resumed run
+        //  writes again (a run killed after its last restart wrote them)
+        bool resumed = false;
     };
 
     //- What the fix needs from the coupling
@@ -106,6 +111,10 @@ private:
     void* quietScreen_;
     void* fullScreen_;
 
+    //- Resumed: cut every dump appended to as one text file to its frames
+    //  before the present step (rank 0, in the DEM directory)
+    void cutAppendedDumps();
+
     //- Run f in the DEM directory
     template<class F> void inDirectory(F f);
 
@@ -126,11 +135,22 @@ public:
 
     // Commands
 
-        //- One LIGGGHTS command, in the DEM directory
+        //- One LIGGGHTS command, in the DEM directory; the next run sets up
+        //  again (a command may move, create or reorder atoms)
         void command(const std::string& line);
 
+        //- A command that writes output and leaves the atoms as they are
+        //  (write_dump): the next run goes on without a setup
+        void output(const std::string& line);
+
+        //- write_restart, with the forces of the present step (fix
+        //  nearbed/drag hold_forces), so that the next run, here or in a
+        //  resumed process, goes on with them rather than with a setup's
+        void writeRestart(const std::string& file);
+
         //- Advance the DEM by nSteps (the first run sets up, the others
-        //  continue with "pre no post no")
+        //  continue with "pre no post no"; a first run with forces held
+        //  sets up with "run 0" and goes on with the held forces)
         void run(long nSteps);
 
         //- Around a change of the drag fix's inputs between runs: the

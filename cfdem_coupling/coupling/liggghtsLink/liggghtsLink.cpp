@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <fenv.h>
 #include <stdexcept>
@@ -26,6 +27,8 @@
 #include "lammps.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "output.h"
+#include "dump.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -156,6 +159,8 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
             lmp_->input->one(("processors " + opts_.processors).c_str());
         }
         lmp_->input->file(opts_.script.c_str());
+        // before init, which opens the dumps
+        if (opts_.resumed) cutAppendedDumps();
         // settle the fixes' derived settings (gravity vector, property
         // fixes) before the coupling reads them
         lmp_->init();
@@ -165,6 +170,64 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
     if (opts_.quietRuns && lmp_->screen) quietScreen_ = openLineFilter();
 
     refresh();
+}
+
+
+void liggghtsLink::cutAppendedDumps()
+{
+    if (lmp_->comm->me != 0) return;
+    const bigint step = lmp_->update->ntimestep;
+    for (int d = 0; d < lmp_->output->ndump; ++d)
+    {
+        const char* file = lmp_->output->dump[d]->appended_text_file();
+        if (!file) continue;
+        FILE* fp = fopen(file, "r+");
+        if (!fp) continue;      // nothing written yet
+        // the offset of the first frame at or after step
+        char line[4096];
+        long cut = -1, at = 0;
+        long frames = 0, dropped = 0;
+        bool stepNext = false;
+        while (fgets(line, sizeof(line), fp))
+        {
+            if (stepNext)
+            {
+                stepNext = false;
+                ++frames;
+                if (std::atoll(line) >= step)
+                {
+                    ++dropped;
+                    if (cut < 0) cut = at;
+                }
+            }
+            else if (std::strncmp(line, "ITEM: TIMESTEP", 14) == 0)
+            {
+                stepNext = true;
+                at = ftell(fp) - long(std::strlen(line));
+            }
+        }
+        const int failed = (cut >= 0) ? ftruncate(fileno(fp), cut) : 0;
+        fclose(fp);
+        if (failed != 0)
+        {
+            throw std::runtime_error
+            (
+                std::string("cannot cut the dump ") + file + " to the frames "
+                "before the restart's step: " + std::strerror(errno)
+            );
+        }
+        if (dropped == 0) continue;
+        for (FILE* out : {lmp_->screen, lmp_->logfile})
+        {
+            if (!out) continue;
+            fprintf
+            (
+                out, "Coupling: resumed at step %lld: %ld of the %ld frames of "
+                "%s were at or after it; they are written again\n",
+                static_cast<long long>(step), dropped, frames, file
+            );
+        }
+    }
 }
 
 
@@ -219,11 +282,42 @@ void liggghtsLink::command(const std::string& line)
 }
 
 
+void liggghtsLink::output(const std::string& line)
+{
+    inDirectory([&]() { lmp_->input->one(line.c_str()); });
+    refresh();
+}
+
+
+void liggghtsLink::writeRestart(const std::string& file)
+{
+    inDirectory([&]()
+    {
+        fix_->hold_forces();
+        lmp_->input->one(("write_restart " + file).c_str());
+    });
+    refresh();
+    firstRun_ = true;
+}
+
+
 void liggghtsLink::run(long nSteps)
 {
+    if (quietScreen_) lmp_->screen = static_cast<FILE*>(quietScreen_);
+    if (firstRun_ && fix_->forces_held())
+    {
+        // the setup rebuilds what the restart's exchange of atoms left
+        // stale (neighbour lists, ghosts); its forces are replaced by the
+        // held ones, which the run that went on would have used
+        inDirectory([&]()
+        {
+            lmp_->input->one("run 0 post no");
+            fix_->restore_forces();
+        });
+        firstRun_ = false;
+    }
     const std::string cmd =
         "run " + std::to_string(nSteps) + (firstRun_ ? "" : " pre no post no");
-    if (quietScreen_) lmp_->screen = static_cast<FILE*>(quietScreen_);
     inDirectory([&]() { lmp_->input->one(cmd.c_str()); });
     if (quietScreen_)
     {

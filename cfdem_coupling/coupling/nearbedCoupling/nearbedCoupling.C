@@ -8,8 +8,12 @@
 #include "zeroGradientFvPatchFields.H"
 #include "OSspecific.H"
 #include "OStringStream.H"
+#include "recordSegments.H"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <unistd.h>
 #include <cstdio>
 #include <stdexcept>
 
@@ -403,10 +407,15 @@ Foam::nearbedCoupling::nearbedCoupling
     }
     if (Pstream::master())
     {
-        const fileName dir
-        (
-            runTime_.globalPath()/"postProcessing"/"coupling"/runTime_.timeName()
-        );
+        const fileName base(runTime_.globalPath()/"postProcessing"/"coupling");
+        if (runTime_.value() > 0)
+        {
+            resumeRecordSegments
+            (
+                base, "coupling.dat", runTime_.value(), 0.5*runTime_.deltaTValue()
+            );
+        }
+        const fileName dir(base/runTime_.timeName());
         mkDir(dir);
         record_.reset(new OFstream(dir/"coupling.dat"));
         record_() << "# nearbedFoam coupling, one line per coupling step" << nl
@@ -435,6 +444,14 @@ Foam::nearbedCoupling::~nearbedCoupling()
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::fileName Foam::nearbedCoupling::demRestart(const bool partial) const
+{
+    return
+        demDirectory()/"restart"
+       /(runTime_.timeName() + (partial ? ".restart.writing" : ".restart"));
+}
+
 
 Foam::fileName Foam::nearbedCoupling::demDirectory() const
 {
@@ -485,16 +502,53 @@ void Foam::nearbedCoupling::startDem()
             << exit(FatalIOError);
     }
 
+    // LIGGGHTS writes its log, the restarts and the script's outputs in the
+    // DEM directory; it aborts without a word where it cannot open its log
+    {
+        const fileName log = dir/opts.log;
+        string problem;
+        if (Pstream::master())
+        {
+            if (::access(log.path().c_str(), W_OK) != 0)
+            {
+                problem = "the folder " + log.path() + " of the DEM's log (entry "
+                    "'demLog' " + opts.log + ") cannot be written: "
+                  + std::strerror(errno);
+            }
+            else if (::access(dir.c_str(), W_OK) != 0)
+            {
+                problem = "the DEM directory " + dir + " cannot be written ("
+                  + std::strerror(errno) + "): LIGGGHTS writes the restarts "
+                    "and the script's outputs there";
+            }
+        }
+        Pstream::scatter(problem);
+        if (!problem.empty())
+        {
+            FatalIOErrorInFunction(dict_)
+                << problem << ". Make it writable, or copy the case to a "
+                << "folder of your own" << exit(FatalIOError);
+        }
+        Info<< "Starting LIGGGHTS: " << dir/opts.script << " (its log: " << log
+            << ")" << endl;
+    }
+
     // A run that starts later than 0 resumes from the DEM restart written
     // with the fluid fields of that time
     const bool resume = runTime_.value() > 0;
-    const fileName restart = dir/"restart"/(runTime_.timeName() + ".restart");
+    const fileName restart = demRestart(false);
     if (resume && !isFile(restart))
     {
         FatalErrorInFunction
             << "The fluid starts at t = " << runTime_.timeName()
             << " but there is no DEM restart " << restart
-            << " written with it" << exit(FatalError);
+            << " written with it"
+            << (isFile(demRestart(true))
+                ? ": the write of that time was interrupted (the run was killed "
+                  "or the disk is full)" : "")
+            << ". Remove the time directory " << runTime_.timeName()
+            << " (and processor*/" << runTime_.timeName() << ") to resume from "
+            << "the write before it, or start afresh" << exit(FatalError);
     }
     // index variables of the DEM script (as -var NAME VALUE)
     const dictionary& vars = dict_.subOrEmptyDict("demVariables");
@@ -516,6 +570,7 @@ void Foam::nearbedCoupling::startDem()
         }
         opts.variables.push_back({e.keyword(), value.str()});
     }
+    opts.resumed = resume;
     opts.variables.push_back({"nearbed_resume", resume ? "1" : "0"});
     opts.variables.push_back({"nearbed_restart", resume ? restart : fileName("none")});
 
@@ -1224,6 +1279,14 @@ void Foam::nearbedCoupling::evolve()
     const scalar t1 = clock_.elapsedTime();
 
     dem_->run(demSteps_);
+    // the DEM restart of a write time, before the gather: write_restart
+    // moves atoms between ranks and reorders them, and the gather finds
+    // them anew; it is renamed into place once the fields are written
+    if (writesNow())
+    {
+        if (Pstream::master()) mkDir(demRestart(true).path());
+        dem_->writeRestart(demRestart(true));
+    }
     const scalar t2 = clock_.elapsedTime();
 
     exchange_->gather(particles_);
@@ -1351,18 +1414,12 @@ void Foam::nearbedCoupling::afterFluid()
         << g6(done > 0 ? max(scalar(0), wall*left/done) : 0).c_str() << " s left"
         << endl;
 
-    if (runTime_.writeTime())
+    if (writesNow())
     {
-        // The DEM's state with the fluid's, and the particles for ParaView
-        const fileName dir = demDirectory()/"restart";
+        // The particles for ParaView
         const fileName vtk = runTime_.globalPath()/"VTK";
-        if (Pstream::master())
-        {
-            mkDir(dir);
-            mkDir(vtk);
-        }
-        dem_->command("write_restart " + dir/(runTime_.timeName() + ".restart"));
-        dem_->command
+        if (Pstream::master()) mkDir(vtk);
+        dem_->output
         (
             "write_dump " + word(dem_->dragFix().group) + " custom/vtk "
           + vtk/("particles_" + runTime_.timeName() + ".vtk")
@@ -1373,11 +1430,47 @@ void Foam::nearbedCoupling::afterFluid()
     if
     (
         (checkInterval_ > 0 && stepsSincePrint_ >= checkInterval_)
-     || (checkInterval_ == 0 && runTime_.writeTime())
+     || (checkInterval_ == 0 && writesNow())
     )
     {
         printChecks();
     }
 }
+
+bool Foam::nearbedCoupling::endsRun() const
+{
+    // Time::run()'s test, after the time has been advanced
+    return
+        runTime_.value()
+     >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+}
+
+
+bool Foam::nearbedCoupling::writesNow() const
+{
+    return runTime_.writeTime() || endsRun();
+}
+
+
+void Foam::nearbedCoupling::written(const bool fieldsWritten)
+{
+    if (!writesNow()) return;
+    if (!fieldsWritten)
+    {
+        FatalErrorInFunction
+            << "The fields of t = " << runTime_.timeName() << " could not be "
+            << "written (is the disk full?): the DEM restart "
+            << demRestart(true) << " is left unfinished, and a resume starts "
+            << "from the write before" << exit(FatalError);
+    }
+    // the time is complete: a resume may start from it
+    if (Pstream::master() && !mv(demRestart(true), demRestart(false)))
+    {
+        FatalErrorInFunction
+            << "Cannot rename the DEM restart " << demRestart(true) << " to "
+            << demRestart(false) << exit(FatalError);
+    }
+}
+
 
 // ************************************************************************* //

@@ -187,6 +187,14 @@ class nearbedCoupling
         //- The DEM directory (absolute), from the entry demDirectory
         fileName demDirectory() const;
 
+        //- The DEM restart of the present time: DEM/restart/<time>.restart,
+        //  or (partial) the name it is written under until the fields of
+        //  its time are written
+        fileName demRestart(const bool partial) const;
+
+        //- Whether this step writes: a write time or the run's last step
+        bool writesNow() const;
+
         //- Start LIGGGHTS, check it against the fluid side
         void startDem();
 
@@ -256,9 +264,18 @@ public:
     //- Steps 1 to 3 of the coupling step that ends at the current time
     void evolve();
 
-    //- Step 4, after the fluid step; also writes the DEM restart and
-    //  prints the checks at write times
+    //- Step 4, after the fluid step; also writes the particles for
+    //  ParaView and prints the checks at write times
     void afterFluid();
+
+    //- Whether the step that ends at the current time is the run's last:
+    //  it is written whatever the write interval
+    bool endsRun() const;
+
+    //- After the solver has written the fields of a write time (or failed
+    //  to): the DEM restart of that time, written in evolve(), is renamed
+    //  into place, so that a time with a DEM restart is complete
+    void written(const bool fieldsWritten);
 
     //- couplingInterval adaptive: the fluid step of the next step, to be
     //  set before the time is advanced
