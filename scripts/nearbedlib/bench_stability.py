@@ -477,7 +477,7 @@ def packedbed_spec(model, couple, quick=False):
 # ----------------------------------------------------------------------------------- running
 def _frames(path):
     try:
-        return [fr for _, fr in read_dump(path)]
+        return [fr for _, fr in read_dump(path, finite=False)]   # nan and inf mark a diverged run
     except (OSError, DumpError):
         return []
 

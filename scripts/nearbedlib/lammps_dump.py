@@ -1,9 +1,12 @@
 """Read LAMMPS/LIGGGHTS text dumps ('dump custom'), frame by frame, with clear messages for
-broken files."""
+broken files: a value that is not a finite number is refused with its line and column
+(records.py)."""
 import numpy as np
 
+from . import records
 
-class DumpError(ValueError):
+
+class DumpError(records.RecordError):
     """A dump that cannot be read; the message names the file, the line and what is wrong."""
 
 
@@ -16,11 +19,12 @@ class TruncatedDump(DumpError):
         self.step = step        # its timestep (None if not read)
 
 
-def iter_frames(path, sort_by_id=False):
+def iter_frames(path, sort_by_id=False, finite=True):
     """Frames of a text dump as (timestep, {column: array}), read one at a time.
 
-    Raises DumpError for a malformed file and TruncatedDump when it ends inside a frame (the
-    frames before it have been yielded)."""
+    Raises DumpError for a malformed file (with `finite`, also for a value that is nan or inf)
+    and TruncatedDump when it ends inside a frame, its last line included (the frames before it
+    have been yielded)."""
     path = str(path)
     with open(path) as f:
         lineno = 0
@@ -56,6 +60,8 @@ def iter_frames(path, sort_by_id=False):
             step = _integer(path, lineno + 1, line(None, "timestep"))
             expect(step, "NUMBER OF ATOMS")
             natoms = _integer(path, lineno + 1, line(step, "number of atoms"))
+            if natoms < 0:
+                raise DumpError(f"{path}: line {lineno}: {natoms} atoms, expected a count >= 0")
             expect(step, "BOX BOUNDS")
             for _ in range(3):
                 line(step, "box bounds")
@@ -72,27 +78,24 @@ def iter_frames(path, sort_by_id=False):
                     raise DumpError(f"{path}: line {lineno}: frame {frame} (timestep {step}) "
                                     f"has {k} of {natoms} atom lines")
                 rows.append(text)
+            if rows and not rows[-1].endswith("\n"):   # cut while written: its last number too
+                raise TruncatedDump(f"{path}: ends inside frame {frame} (timestep {step}): "
+                                    f"{natoms - 1} of {natoms} atom lines", frame, step)
             try:
-                data = np.array(" ".join(rows).split(), dtype=float)
-            except ValueError:
-                data = None
-            if data is None or data.size != natoms * len(cols):
-                for k, row in enumerate(rows):      # name the first bad line
-                    values = row.split()
-                    if len(values) != len(cols) or not all(_is_number(v) for v in values):
-                        raise DumpError(f"{path}: line {first + k}: {len(values)} values "
-                                        f"{row.strip()[:60]!r}, the ATOMS line names "
-                                        f"{len(cols)} columns")
-            data = data.reshape(natoms, len(cols))
+                data = records.table(path, rows, cols, range(first, first + natoms),
+                                     header="the ATOMS line", finite=finite)
+            except records.RecordError as err:
+                raise DumpError(str(err)) from None
             if sort_by_id and "id" in cols:
                 data = data[np.argsort(data[:, cols.index("id")])]
             yield step, {c: data[:, j] for j, c in enumerate(cols)}
             frame += 1
 
 
-def read_dump(path):
-    """All frames of a text dump, as a list of (timestep, {column: array}) with atoms sorted by id."""
-    return list(iter_frames(path, sort_by_id=True))
+def read_dump(path, finite=True):
+    """All frames of a text dump, as a list of (timestep, {column: array}) with atoms sorted by id
+    (`finite`: see iter_frames)."""
+    return list(iter_frames(path, sort_by_id=True, finite=finite))
 
 
 def _integer(path, lineno, text):
@@ -101,11 +104,3 @@ def _integer(path, lineno, text):
     except ValueError:
         raise DumpError(f"{path}: line {lineno}: expected an integer, found "
                         f"{text.strip()[:60]!r}") from None
-
-
-def _is_number(text):
-    try:
-        float(text)
-        return True
-    except ValueError:
-        return False
