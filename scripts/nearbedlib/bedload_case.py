@@ -18,13 +18,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import foam_case, lammps_dump, profiles, timeseries, transport
+from . import foam_case, lammps_dump, profiles, records, timeseries, transport
 
 # the 'nearbed:' line of DEM/log.liggghts
 COMMON_KEYS = ("D", "rho_p", "rho_f", "nu", "g", "Lx", "Ly", "dt")
 COUPLED_KEYS = COMMON_KEYS + ("zfloor", "H", "drive", "top")
 STANDALONE_KEYS = COMMON_KEYS + ("S", "H", "zflow")
 POSITIVE_KEYS = ("D", "rho_p", "rho_f", "nu", "g", "Lx", "Ly", "dt", "H")
+OPTIONAL_NUMBERS = ("tstart", "gradP", "S")     # numbers when given
 DRIVE_PRESSURE, DRIVE_SLOPE = 0, 1
 MOBILE_TYPE, FROZEN_TYPE = 1, 2
 COUPLED_COLUMNS = ("type", "radius", "z", "vx")
@@ -39,16 +40,17 @@ class CaseError(Exception):
 # --------------------------------------------------------------------------- parameters
 
 def read_parameters(logfile, required):
-    """The last 'nearbed: key=value ...' line of the LIGGGHTS log: numbers as float, anything
-    else as str.  Raises CaseError for a missing file or line, a missing key of `required` or
-    a required value that is not a positive number where it must be."""
+    """The last 'nearbed: key=value ...' line of the LIGGGHTS log: finite numbers as float,
+    anything else as str.  Raises CaseError for a missing file or line, a missing key of
+    `required`, a value of `required` or OPTIONAL_NUMBERS that is not a finite number, or one
+    that is not positive where it must be."""
     if not os.path.isfile(logfile):
         raise CaseError(f"{logfile} not found (the LIGGGHTS log with the 'nearbed:' line)")
     found = None
     with open(logfile, errors="replace") as f:
-        for line in f:
+        for lineno, line in enumerate(f, start=1):
             if line.startswith("nearbed:"):
-                found = line
+                found, found_line = line, lineno
     if found is None:
         raise CaseError(f"{logfile}: no 'nearbed:' parameter line")
     params = {}
@@ -56,21 +58,34 @@ def read_parameters(logfile, required):
         key, sep, value = item.partition("=")
         if sep:
             try:
-                params[key] = float(value)
+                number = float(value)
             except ValueError:
-                params[key] = value
+                number = math.nan
+            # nan and inf stay text: refused below where a number is needed
+            params[key] = number if math.isfinite(number) else value
     missing = [k for k in required if k not in params]
     if missing:
         raise CaseError(f"{logfile}: the 'nearbed:' line lacks {', '.join(missing)}")
-    for key in required:
+    for key in list(required) + [k for k in OPTIONAL_NUMBERS if k in params]:
         if not isinstance(params[key], float):
-            raise CaseError(f"{logfile}: nearbed: {key}={params[key]} is not a number")
+            what = ("not a finite number: check the variables the input script prints there"
+                    if _is_float(params[key]) else "not a number")
+            raise CaseError(f"{logfile}: line {found_line}: nearbed: {key}={params[key]} is "
+                            f"{what}")
         if key in POSITIVE_KEYS and not params[key] > 0.0:
             raise CaseError(f"{logfile}: nearbed: {key}={params[key]:g} must be > 0")
     if params["rho_p"] <= params["rho_f"]:
         raise CaseError(f"{logfile}: nearbed: rho_p={params['rho_p']:g} must exceed "
                         f"rho_f={params['rho_f']:g}")
     return params
+
+
+def _is_float(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
 
 
 def drive_of(params, logfile):
@@ -286,11 +301,12 @@ def read_fluid(cfd, params, t_from):
 def read_flow_rate_gradient(cfd):
     """(time, gradP) of a run at a fixed flow rate, from the drive's log
     CFD/postProcessing/channelDrive/<t0>/gradP.dat of every segment of the run (a resumed run
-    starts a segment; a later one replaces what it repeats), or None without a log."""
+    starts a segment; a later one replaces what it repeats) and the warnings, or None without
+    a log."""
     base = os.path.join(cfd, "postProcessing", "channelDrive")
     if not os.path.isdir(base):
         return None
-    segments = []
+    segments, warnings = [], []
     for d in os.listdir(base):
         path = os.path.join(base, d, "gradP.dat")
         try:
@@ -298,8 +314,12 @@ def read_flow_rate_gradient(cfd):
         except ValueError:
             continue
         if os.path.isfile(path):
-            data = np.loadtxt(path, comments="#", ndmin=2)
-            if data.size:
+            # '# Time<tab>gradP [m/s^2]<tab>...' names the columns
+            _, data, cut = _read_table(path, "# Time\tgradP ...", lambda line: (
+                [w.strip() for w in line[1:].split("\t")] if line.startswith("# Time\t")
+                else None))
+            warnings += cut
+            if len(data):
                 segments.append((t0, data[:, 0], data[:, 1]))
     if not segments:
         return None
@@ -310,7 +330,7 @@ def read_flow_rate_gradient(cfd):
         keep = t <= end + 1e-12 if k + 1 == len(segments) else t < end - 1e-12
         times.append(t[keep])
         grads.append(g[keep])
-    return np.concatenate(times), np.concatenate(grads)
+    return np.concatenate(times), np.concatenate(grads), warnings
 
 
 def read_coupling_record(cfd):
@@ -355,40 +375,48 @@ def read_coupling_record(cfd):
 
 
 def _read_record_segment(path):
-    header, rows, warnings = None, [], []
+    header, data, warnings = _read_table(path, "# time ...", lambda line: (
+        line[1:].split() if line[1:].split()[:1] == ["time"] else None))
+    for col in ("time", "impulse_x"):
+        if col not in header:
+            raise CaseError(f"{path}: no column {col} (has {' '.join(header)})")
+    if len(data) < 2:
+        raise CaseError(f"{path}: {len(data)} data line(s); the drag rate needs at least 2")
+    return {c: data[:, k] for k, c in enumerate(header)}, warnings
+
+
+def _read_table(path, header_text, columns_of):
+    """(column names, data, warnings) of a record whose comment line `columns_of` recognises
+    (it returns the names, else None) names the columns of the lines below it.  A last line
+    cut while written (no end of line, or fewer values) is left out with a warning; any other
+    line that does not hold a finite number per column stops with the line and column."""
+    header, rows, lines = None, [], []
     with open(path) as f:
-        lines = f.read().splitlines()
-    for i, line in enumerate(lines):
+        text = f.read()
+    all_lines = text.splitlines()
+    for i, line in enumerate(all_lines):
         if line.startswith("#"):
-            words = line[1:].split()
-            if words[:1] == ["time"]:
-                header = words
+            header = columns_of(line) or header
             continue
         if not line.strip():
             continue
         if header is None:
-            raise CaseError(f"{path}: no '# time ...' line naming the columns before the data")
-        values = line.split()
-        try:
-            row = [float(v) for v in values]
-        except ValueError:
-            row = None
-        if row is None or len(row) != len(header):
-            if all(not rest.strip() for rest in lines[i + 1:]):
-                warnings.append(f"{path}: the last line is incomplete; it is left out")
-                break
-            raise CaseError(f"{path}: line {i + 1} has {len(values)} values, the header "
-                            f"names {len(header)} columns")
-        rows.append(row)
+            raise CaseError(f"{path}: no '{header_text}' line naming the columns before the "
+                            f"data")
+        rows.append(line)
+        lines.append(i + 1)
     if header is None:
-        raise CaseError(f"{path}: no '# time ...' line naming the columns")
-    for col in ("time", "impulse_x"):
-        if col not in header:
-            raise CaseError(f"{path}: no column {col} (has {' '.join(header)})")
-    if len(rows) < 2:
-        raise CaseError(f"{path}: {len(rows)} data line(s); the drag rate needs at least 2")
-    data = np.array(rows)
-    return {c: data[:, k] for k, c in enumerate(header)}, warnings
+        raise CaseError(f"{path}: no '{header_text}' line naming the columns")
+    warnings = []
+    if rows and not any(rest.strip() for rest in all_lines[lines[-1]:]):
+        cut = lines[-1] == len(all_lines) and not text.endswith("\n")
+        if cut or len(rows[-1].split()) < len(header):
+            warnings.append(f"{path}: the last line is incomplete; it is left out")
+            del rows[-1], lines[-1]
+    try:
+        return header, records.table(path, rows, header, lines), warnings
+    except records.RecordError as err:
+        raise CaseError(str(err)) from None
 
 
 def drag_rate(record, t_from, area):
@@ -535,7 +563,8 @@ def analyse_coupled(case, dump, steady_from=None):
     # at a fixed flow rate the drive is the mean of the gradient the run needed
     flow_rate = read_flow_rate_gradient(cfd)
     if flow_rate is not None:
-        t_g, grad = flow_rate
+        t_g, grad, flow_warnings = flow_rate
+        res.warnings += flow_warnings
         window = t_g >= t_from - 1e-12
         if not window.any():
             raise CaseError(f"{cfd}/postProcessing/channelDrive: no gradient at or after "

@@ -358,7 +358,7 @@ BROKEN = {
     "missing keys": (lambda c: edit_log(c, " H=0.02 drive=0", ""),
                      "{c}/DEM/log.liggghts: the 'nearbed:' line lacks H, drive"),
     "not a number": (lambda c: edit_log(c, "D=0.001", "D=1mm"),
-                     "{c}/DEM/log.liggghts: nearbed: D=1mm is not a number"),
+                     "{c}/DEM/log.liggghts: line 2: nearbed: D=1mm is not a number"),
     "negative": (lambda c: edit_log(c, "nu=0.0001", "nu=-0.0001"),
                  "{c}/DEM/log.liggghts: nearbed: nu=-0.0001 must be > 0"),
     "light grains": (lambda c: edit_log(c, "rho_p=2500.0", "rho_p=900"),
@@ -430,8 +430,8 @@ BROKEN = {
     "record with a bad line": (
         lambda c: (c / RECORD).write_text(
             (c / RECORD).read_text().replace("\n0.02 ", "\n0.02 x ", 1)),
-        "{c}/CFD/postProcessing/coupling/0/coupling.dat: line 5 has 9 values, the header names 8 "
-        "columns"),
+        "{c}/CFD/postProcessing/coupling/0/coupling.dat: line 5: 9 values '0.02 x 250 "
+        "3.0000000000000004e-07 0 0 -3.0000000000000004e-0', the header names 8 columns"),
     "dump and record apart in time": (
         lambda c: edit_log(c, "zfloor=0.0", "zfloor=0.0 tstart=100"),
         "the dump's times t = 100 .. 100.119 s (tstart + step dt) do not overlap those of "
