@@ -206,29 +206,28 @@ def read_grains(path, params, coupled):
 # --------------------------------------------------------------------------- fluid
 
 def _read_field(path, ncells):
-    if not os.path.isfile(path):
-        raise CaseError(f"{path} not found")
-    with open(path, errors="replace") as f:
-        head = f.read(2000)
-    if "binary" in head.split("FoamFile", 1)[-1].split("}", 1)[0]:
-        raise CaseError(f"{path}: binary format; write the fields in ascii "
-                        f"(writeFormat ascii in system/controlDict)")
     try:
         values = foam_case.read_internal_field(path, ncells)
-    except (ValueError, IndexError, AttributeError) as err:
-        raise CaseError(f"{path}: cannot read its internalField ({err})") from None
+    except foam_case.FieldError as err:
+        raise CaseError(str(err)) from None
     if ncells is not None and len(values) != ncells:
         raise CaseError(f"{path} has {len(values)} cells, the cell centres {ncells}")
     return values
 
 
+def _written(path):
+    """Whether OpenFOAM wrote the file, compressed or not (a compressed one is refused when it
+    is read, with what to do)."""
+    return os.path.isfile(path) or os.path.isfile(path + ".gz")
+
+
 def field_roots(cfd):
     """The folders that hold the time directories: CFD/ itself, else CFD/processor*."""
-    if os.path.isfile(os.path.join(cfd, "0", "C")):
+    if _written(os.path.join(cfd, "0", "C")):
         return [cfd]
     procs = sorted(glob.glob(os.path.join(cfd, "processor*")),
                    key=lambda d: int(os.path.basename(d)[len("processor"):] or 0))
-    if procs and all(os.path.isfile(os.path.join(d, "0", "C")) for d in procs):
+    if procs and all(_written(os.path.join(d, "0", "C")) for d in procs):
         return procs
     raise CaseError(f"{os.path.join(cfd, '0', 'C')} not found: write the cell centres with "
                     f"`postProcess -func writeCellCentres -time 0` in {cfd}")
@@ -242,7 +241,7 @@ def field_times(root):
             t = float(d)
         except ValueError:
             continue
-        if all(os.path.isfile(os.path.join(root, d, n)) for n in ("U", "voidfraction")):
+        if all(_written(os.path.join(root, d, n)) for n in ("U", "voidfraction")):
             out[d] = t
     return out
 

@@ -217,18 +217,21 @@ def cmd_channel_init(args):
     import re
     case = args.case
     centres = os.path.join(case, "0", "C")
-    if not os.path.isfile(centres):
+    if not (os.path.isfile(centres) or os.path.isfile(centres + ".gz")):
         raise SystemExit(f"nearbed channel-init: {centres} missing: run "
-                         "'postProcess -func writeCellCentres -time 0' in {case} first")
-    z = foam_case.read_internal_field(centres)[:, 2]
-    text = open(os.path.join(case, "constant", "transportProperties")).read()
+                         f"'postProcess -func writeCellCentres -time 0' in {case} first")
+    path = os.path.join(case, "0", "U")
+    try:
+        z = foam_case.read_internal_field(centres)[:, 2]
+        text = foam_case.read_ascii(os.path.join(case, "constant", "transportProperties"))
+        field = foam_case.read_ascii(path)      # rewritten as text: it must be ASCII
+    except foam_case.FieldError as err:
+        raise SystemExit(f"nearbed channel-init: {err}")
     m = re.search(r"^\s*nu\s+(?:\[[^]]*\]\s*)?([0-9.eE+-]+)\s*;", text, re.M)
     if not m:
         raise SystemExit(f"nearbed channel-init: no nu in {case}/constant/transportProperties")
     u = channel.bed_channel_profile(z, args.f, float(m.group(1)), args.zbed, args.top,
                                     lid=args.lid)
-    path = os.path.join(case, "0", "U")
-    field = open(path).read()
     values = "\n".join(f"({ux!r} 0 0)" for ux in u)
     new, n = re.subn(r"^internalField\s+[^;]*;",
                      lambda _: f"internalField   nonuniform List<vector>\n{len(u)}\n(\n{values}\n)\n;",
@@ -244,7 +247,10 @@ def cmd_channel_init(args):
 
 
 def cmd_profile(args):
-    print(foam_case.profile_report(args.case))
+    try:
+        print(foam_case.profile_report(args.case))
+    except foam_case.FieldError as err:
+        raise SystemExit(f"nearbed profile: {err}")
     return 0
 
 

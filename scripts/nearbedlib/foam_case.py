@@ -1,10 +1,11 @@
 """Set up, run and read the OpenFOAM open-channel case of nearbed.
 
 Helpers of the nearbedFoam tests (tests/foam), the benchmark (scripts/bench_foam.py) and
-`nearbed profile`.  Fields are read and written in OpenFOAM's ASCII format; the template case
-is cases/open_channel/CFD.
+`nearbed profile`.  Fields are read and written in OpenFOAM's ASCII format (a binary or
+compressed field is refused with what to do); the template case is cases/open_channel/CFD.
 """
 
+import os
 import re
 import shutil
 import subprocess
@@ -12,10 +13,21 @@ from pathlib import Path
 
 import numpy as np
 
-from . import environment
+from . import environment, records
 from .channel import half_poiseuille
 
 TEMPLATE = environment.CASES / "open_channel" / "CFD"
+
+
+class FieldError(records.RecordError):
+    """A field or dictionary file that cannot be read; the message names the file, what is
+    wrong and what to do."""
+
+
+# what a field of each kind holds per cell
+COMPONENTS = {"scalar": 1, "vector": 3, "sphericalTensor": 1, "symmTensor": 6, "tensor": 9}
+ASCII_ADVICE = ("nearbed reads ASCII fields: set writeFormat ascii and writeCompression off in "
+                "system/controlDict and run foamFormatConvert in the case")
 
 
 class FoamRunError(RuntimeError):
@@ -90,26 +102,84 @@ def set_internal_field(path, values):
     path.write_text(text)
 
 
+def read_ascii(path):
+    """The text of an ASCII OpenFOAM file; FieldError when it is missing, binary or compressed
+    (only path.gz exists)."""
+    path = str(path)
+    if not os.path.isfile(path):
+        if os.path.isfile(path + ".gz"):
+            raise FieldError(f"{path}.gz: compressed (writeCompression on in "
+                             f"system/controlDict); {ASCII_ADVICE}")
+        raise FieldError(f"{path} not found")
+    with open(path, "rb") as f:
+        raw = f.read()
+    if re.search(rb"\bFoamFile\s*\{[^}]*\bformat\s+binary\s*;", raw):
+        raise FieldError(f"{path}: binary format (writeFormat binary in system/controlDict); "
+                         f"{ASCII_ADVICE}")
+    return raw.decode(errors="replace")
+
+
 def read_internal_field(path, ncells=None):
-    """internalField of an ASCII field file as an array: (n,) scalars or (n, 3) vectors."""
-    text = Path(path).read_text()
+    """internalField of an ASCII field file as an array: (n,) scalars or (n, 3) vectors.
+
+    Raises FieldError for a file that is missing, binary or compressed, and for a value that
+    is not a finite number (naming its line, cell and component)."""
+    text = read_ascii(path)
     m = re.search(r"^internalField\s+uniform\s+([^;]+);", text, re.M)
     if m:
         if ncells is None:
-            raise ValueError(f"{path}: uniform field, pass ncells")
-        val = np.array(m.group(1).strip("() ").split(), dtype=float)
+            raise FieldError(f"{path}: uniform internalField, expected one value per cell")
+        line = text.count("\n", 0, m.start(1)) + 1
+        try:
+            val = np.array([records.number(path, line, "internalField", v)
+                            for v in m.group(1).strip("() ").split()])
+        except records.RecordError as err:
+            raise FieldError(str(err)) from None
         return np.tile(val, (ncells, 1)).squeeze()
     m = re.search(r"^internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text, re.M)
     if not m:
-        raise ValueError(f"{path}: no internalField")
-    n = int(m.group(2))
+        raise FieldError(f"{path}: no internalField")
+    kind, n = m.group(1), int(m.group(2))
+    if kind not in COMPONENTS:
+        raise FieldError(f"{path}: internalField is a List<{kind}>, expected one of "
+                         f"{', '.join(COMPONENTS)}")
     depth, end = 1, m.end()
+    brackets = re.compile(r"[()]")
     while depth:        # the list's closing parenthesis (short lists sit on one line)
-        end = re.compile(r"[()]").search(text, end).end()
+        found = brackets.search(text, end)
+        if found is None:
+            raise FieldError(f"{path}: the list of internalField does not end (no closing "
+                             f"parenthesis)")
+        end = found.end()
         depth += 1 if text[end - 1] == "(" else -1
-    nums = np.array(text[m.end():end - 1].replace("(", " ").replace(")", " ").split(),
-                    dtype=float)
-    return nums.reshape(n, -1).squeeze() if m.group(1) != "scalar" else nums
+    body = text[m.end():end - 1]
+    ncomp = COMPONENTS[kind]
+    try:
+        nums = np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float)
+    except ValueError:
+        nums = None
+    if nums is None or nums.size != n * ncomp or not np.isfinite(nums).all():
+        _check_values(path, text.count("\n", 0, m.end()) + 1, body, kind, n)
+    return nums.reshape(n, -1).squeeze() if kind != "scalar" else nums
+
+
+def _check_values(path, first_line, body, kind, n):
+    """Name the first value of a list that is not a finite number (the line from first_line,
+    where the list opens), else its wrong count."""
+    ncomp = COMPONENTS[kind]
+    k = 0
+    for offset, row in enumerate(body.split("\n")):
+        for value in row.replace("(", " ").replace(")", " ").split():
+            cell, comp = divmod(k, ncomp)
+            where = f"cell {cell}" + ("" if ncomp == 1 else f", component {'xyz'[comp]}"
+                                      if kind == "vector" else f", component {comp}")
+            try:
+                records.number(path, first_line + offset, where, value)
+            except records.RecordError as err:
+                raise FieldError(str(err)) from None
+            k += 1
+    raise FieldError(f"{path}: internalField has {k} values, its List<{kind}> of {n} needs "
+                     f"{n * ncomp}")
 
 
 def latest_time(case):
@@ -141,8 +211,15 @@ def channel_case(dest, nz, nx=1, ny=1, lx=None, ly=None, h=None, template=TEMPLA
 def case_parameters(case):
     """Depth H, viscosity nu and driving acceleration g*S of a channel case (from its files)."""
     def entry(path, key):
-        m = re.search(rf"^\s*{key}\s+([^;]+);", Path(path).read_text(), re.M)
-        return float(m.group(1).split()[-1])
+        text = read_ascii(path)
+        m = re.search(rf"^\s*{key}\s+([^;]+);", text, re.M)
+        if not m:
+            raise FieldError(f"{path}: no entry {key}")
+        try:
+            return records.number(path, text.count("\n", 0, m.start()) + 1, f"entry {key}",
+                                  m.group(1).split()[-1])
+        except records.RecordError as err:
+            raise FieldError(str(err)) from None
     case = Path(case)
     return {
         "H": entry(case / "system" / "blockMeshDict", "H"),

@@ -408,8 +408,9 @@ BROKEN = {
     "binary field": (
         lambda c: (c / "CFD" / "0.119" / "U").write_text(
             (c / "CFD" / "0.119" / "U").read_text().replace("ascii", "binary")),
-        "{c}/CFD/0.119/U: binary format; write the fields in ascii (writeFormat ascii in "
-        "system/controlDict)"),
+        "{c}/CFD/0.119/U: binary format (writeFormat binary in system/controlDict); nearbed "
+        "reads ASCII fields: set writeFormat ascii and writeCompression off in "
+        "system/controlDict and run foamFormatConvert in the case"),
     "field of another mesh": (
         lambda c: (c / "CFD" / "0.119" / "voidfraction").write_text(
             sb.foam_file("volScalarField", "voidfraction", np.ones(10))),
