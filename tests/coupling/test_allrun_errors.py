@@ -14,7 +14,9 @@ step that resolves the Hertz contact by fewer than 10 steps) now run.
 - a failing step (blockMesh, postProcess, nearbed channel-init, decomposePar, reconstructPar)
   stops Allrun with the step, its exit code and the end of its log; the tools are replaced by
   scripts that fail, first on PATH;
-- a full disk (a small tmpfs) is named after the failing step's own message.
+- a full disk (a small tmpfs) is named after the failing step's own message;
+- cases/open_channel and cases/standalone_bedload take the same lock, and open_channel refuses
+  arguments it does not know and a path with a space.
 """
 import math
 import os
@@ -340,3 +342,66 @@ def test_full_disk(tmp_path):
             time.sleep(0.2)
         else:
             subprocess.run(["umount", "-l", str(disk)])
+
+
+# The other cases' scripts that run in place: the same lock (held here by a process that takes
+# it as Allrun does), the arguments, the path.
+HOLD = """import fcntl, os, sys, time
+f = open(sys.argv[1], "a")
+fcntl.flock(f, fcntl.LOCK_EX)
+f.truncate(0)
+f.write(f"PID {os.getpid()}, started 2026-05-04 10:00:00: ./Allrun\\n")
+f.flush()
+print("held", flush=True)
+time.sleep(600)
+"""
+
+
+def other_case(tmp_path, name):
+    case = tmp_path / name
+    subprocess.run(["cp", "-r", str(environment.CASES / name), str(case)], check=True)
+    subprocess.run([str(case / "Allclean")], check=True)
+    return case
+
+
+@pytest.mark.parametrize("name,results", [("open_channel", "mesh, fields and logs"),
+                                          ("standalone_bedload", "dump and logs")])
+def test_other_cases_one_run_at_a_time(tmp_path, name, results):
+    case = other_case(tmp_path, name)
+    holder = subprocess.Popen(["/usr/bin/python3", "-c", HOLD, str(case / "Allrun.lock")],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline() == "held\n"
+        running = f"PID {holder.pid}, started 2026-05-04 10:00:00: ./Allrun"
+        out = allrun(case)
+        assert out.returncode == 1
+        assert out.stderr == (f"Allrun: the case {case} is in use by another run ({running}): two "
+                              f"runs in one case overwrite each other's {results}; wait for it "
+                              f"to end, stop it (kill {holder.pid}), or run a copy of the case\n")
+        out = allrun(case, script="Allclean")
+        cleaned = "mesh and fields" if name == "open_channel" else "dump and logs"
+        assert out.returncode == 1
+        assert out.stderr == (f"Allclean: {case} is in use by a run: {running}; cleaning would "
+                              f"delete its {cleaned}: wait for it to end or stop it "
+                              f"(kill {holder.pid})\n")
+    finally:
+        holder.kill()                         # kill -9: the kernel releases the lock
+        holder.wait()
+    out = allrun(case, script="Allclean")
+    assert out.returncode == 0, out.stderr
+    assert not (case / "Allrun.lock").exists()
+
+
+def test_open_channel_arguments_and_path(tmp_path):
+    case = other_case(tmp_path, "open_channel")
+    for args in (["-np", "2"], ["-parallel", "4"]):
+        out = allrun(case, *args)
+        assert out.returncode == 1
+        assert out.stderr == f"Allrun: unknown arguments '{' '.join(args)}'; usage: Allrun [-parallel]\n"
+    (tmp_path / "my runs").mkdir()
+    spaced = other_case(tmp_path / "my runs", "open_channel")
+    out = allrun(spaced)
+    assert out.returncode == 1
+    assert out.stderr == (f"Allrun: the case's path '{spaced}' has a space or quote, which OpenFOAM "
+                          f"cannot take: copy the case to a path without them (cp -r '{spaced}' "
+                          f"/path/without/spaces) and run it there\n")
