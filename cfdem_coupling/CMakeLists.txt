@@ -152,7 +152,14 @@ nearbed_openfoam_app(nearbedFoam
   LIBS finiteVolume meshTools $<TARGET_FILE:liggghts> MPI::MPI_C)
 # the library file only: LIGGGHTS' include paths (its memory.h, error.h ...) stay out of OpenFOAM's
 add_dependencies(nearbedFoam liggghts)
-set_target_properties(nearbedFoam PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+set_target_properties(nearbedFoam PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib"
+                      RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/libexec")
+# <build>/bin/nearbedFoam: the program behind a check of WM_PROJECT_DIR, which OpenFOAM needs
+# before the program's own code runs
+set(NEARBEDFOAM_PROGRAM "${CMAKE_BINARY_DIR}/libexec/nearbedFoam")
+configure_file(nearbedFoam/nearbedFoam.sh.in "${CMAKE_BINARY_DIR}/bin/nearbedFoam" @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
 target_compile_definitions(nearbedFoam PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
 # --- tests (label foam) ------------------------------------------------------------------------

@@ -67,10 +67,6 @@ Reference
 
 #include <mpi.h>
 
-#include <cstdlib>
-#include <fstream>
-#include <iostream>
-
 // A serial OpenFOAM run does not start MPI, which the coupled DEM needs: the
 // solver starts it then, and finishes it at exit (also after a FatalError).
 static void finishMpi()
@@ -83,26 +79,8 @@ static void finishMpi()
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-// OpenFOAM finds its etc/ files (controlDict, cellModels) through
-// WM_PROJECT_DIR; without it, it stops with "Could not find mandatory etc
-// entry", which does not say what to set
-static void requireProjectDir()
-{
-    const char* dir = std::getenv("WM_PROJECT_DIR");
-    const std::string packaged = "/usr/share/openfoam";
-    if (dir && *dir && std::ifstream(std::string(dir) + "/etc/controlDict").good()) return;
-    std::cerr << "nearbedFoam: " << (dir && *dir
-        ? "WM_PROJECT_DIR=" + std::string(dir) + " has no etc/controlDict"
-        : std::string("WM_PROJECT_DIR is not set"))
-        << ": OpenFOAM v1912 finds its etc/ files there. Set it to the OpenFOAM "
-        << "installation (export WM_PROJECT_DIR=" << packaged << " for Debian's "
-        << "package), or run the case's Allrun, which sets it" << std::endl;
-    std::exit(1);
-}
-
 int main(int argc, char *argv[])
 {
-    requireProjectDir();
     argList::addNote
     (
         "Transient solver for incompressible, laminar, volume-averaged flow"

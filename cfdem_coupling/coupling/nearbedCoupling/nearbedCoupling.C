@@ -526,11 +526,11 @@ void Foam::nearbedCoupling::startDem()
         if (!problem.empty())
         {
             FatalIOErrorInFunction(dict_)
-                << problem << ". Make it writable, or copy the case to a "
-                << "folder of your own" << exit(FatalIOError);
+                << problem.c_str() << ". Make it writable, or copy the case to "
+                << "a folder of your own" << exit(FatalIOError);
         }
-        Info<< "Starting LIGGGHTS: " << dir/opts.script << " (its log: " << log
-            << ")" << endl;
+        Info<< "Starting LIGGGHTS: " << (dir/opts.script).c_str() << " (its log: "
+            << log.c_str() << ")" << endl;
     }
 
     // A run that starts later than 0 resumes from the DEM restart written
