@@ -140,7 +140,8 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/voidFractionModels/voidFractionModel" "${_coupling}/voidFractionModels/centre"
   "${_coupling}/voidFractionModels/divided" "${_coupling}/particleInputs"
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
-  "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange")
+  "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
+  "${_coupling}/inputChecks")
 
 nearbed_openfoam_app(nearbedFoam
   SOURCES nearbedFoam/nearbedFoam.C nearbedFoam/channelDrive/channelDrive.C ${NEARBED_COUPLING_SOURCES}

@@ -6,10 +6,11 @@
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
 Description
-    Checks of nearbedFoam's input: dictionary entries and fields.
+    Checks of nearbedFoam's input: dictionary entries (entryChecks.H, shared
+    with the coupling) and fields.
 
-    Each check stops the run with a FatalIOError (an entry: the dictionary
-    and the entry's name and value) or a FatalError (a field: its name, the
+    Each check stops the run with a FatalIOError (an entry: its name, value
+    and what is allowed, at its line) or a FatalError (a field: its name, the
     number of bad values, the first of them, its cell or patch face and
     position, and the time).  Nothing is clipped.  Every value is tested
     with std::isfinite before it is compared, so a NaN is reported instead
@@ -22,59 +23,13 @@ Description
 #ifndef nearbedInputChecks_H
 #define nearbedInputChecks_H
 
-#include "dictionary.H"
+#include "entryChecks.H"
 #include "volFields.H"
-
-#include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-
-//- True if every component of v is finite (neither NaN nor infinite)
-template<class Type>
-inline bool isFinite(const Type& v)
-{
-    for (direction d = 0; d < pTraits<Type>::nComponents; ++d)
-    {
-        if (!std::isfinite(component(v, d)))
-        {
-            return false;
-        }
-    }
-    return true;
-}
-
-
-//- True if v is finite and > 0
-inline bool isPositiveFinite(const scalar v)
-{
-    return std::isfinite(v) && v > 0;
-}
-
-
-//- The value of entry `key` of `dict`, returned if valid(value); otherwise
-//  stop with a FatalIOError naming the entry, its value and `requirement`
-template<class Type, class Predicate>
-inline Type checkEntry
-(
-    const dictionary& dict,
-    const word& key,
-    const Type& value,
-    const Predicate& valid,
-    const string& requirement
-)
-{
-    if (!valid(value))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' = " << value << ": must be "
-            << requirement.c_str() << exit(FatalIOError);
-    }
-    return value;
-}
-
 
 //- Number of values of f for which valid() is false; first is set to the
 //  index of the first of them

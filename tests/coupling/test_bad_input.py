@@ -27,6 +27,16 @@ def dem_file(case):
     return os.path.join(case, "DEM", "in.coupled")
 
 
+def add_entries(case, text):
+    with open(coupling_file(case), "a") as f:
+        f.write(text)
+
+
+def bed_coupled(case):
+    """The fix reads the bed elevation from the fluid side (model A2, bed coupled)."""
+    edit(dem_file(case), r"model standard (.*) fluid coupled", r"model A2 \1 fluid coupled bed coupled")
+
+
 CASES = {
     "step ratio": (lambda c: edit(dem_file(c), r"^timestep .*$", "timestep 0.0003"),
                    "The fluid time step 0.001 (controlDict deltaT) is not a whole multiple of "
@@ -76,6 +86,41 @@ CASES = {
                                     edit(dem_file(c), r"single 0\.005 0\.0025 0\.005", "single 0.005 0.0025 0.015")),
                          "Particles outside the fluid domain (they left it through a wall):\n"
                          "    atom 1 at (0.005 0.0025 0.015)"),
+    # entries: the value given and what is allowed
+    "checkInterval negative": (lambda c: add_entries(c, "checkInterval -3;\n"),
+                               "entry 'checkInterval' = -3: must be a whole number >= 0 (coupling "
+                               "steps between the printed checks; 0: at write times)"),
+    "checkInterval fraction": (lambda c: add_entries(c, "checkInterval 2.5;\n"),
+                               "entry 'checkInterval' = 2.5: must be a whole number >= 0"),
+    "smoothingLength negative": (lambda c: add_entries(c, "smoothingLength -1;\n"),
+                                 "entry 'smoothingLength' = -1: must be in [0, 100) (the smoothing "
+                                 "length in largest particle diameters; 0: off)"),
+    "nShells 0": (lambda c: add_entries(c, "dividedCoeffs { nShells 0; }\n"),
+                  "entry 'nShells' = 0: must be a whole number in [1, 100] (the shells of equal "
+                  "volume a particle is cut into)"),
+    "nDirections odd": (lambda c: add_entries(c, "dividedCoeffs { nDirections 7; }\n"),
+                        "entry 'nDirections' = 7: must be even (the directions come in antipodal "
+                        "pairs)"),
+    "solidFraction above 1": (lambda c: (bed_coupled(c), add_entries(
+                                  c, "voidFractionCrossingCoeffs { solidFraction 1.5; }\n")),
+                              "entry 'solidFraction' = 1.5: must be in (0, 1) (the solid fraction "
+                              "whose crossing, going up, is the bed surface)"),
+    "columnWidth 0": (lambda c: (bed_coupled(c), add_entries(
+                          c, "voidFractionCrossingCoeffs { columnWidth 0; }\n")),
+                      "entry 'columnWidth' = 0: must be finite and > 0 (the smallest column width "
+                      "in largest particle diameters)"),
+    "maxIncrease below 1": (lambda c: add_entries(
+                                c, "couplingInterval adaptive;\nadaptiveCoeffs { maxIncrease 0.5; }\n"),
+                            "entry 'maxIncrease' = 0.5: must be finite and >= 1 (the largest growth "
+                            "of the step from one step to the next)"),
+    "maxRelaxation 0": (lambda c: add_entries(
+                            c, "couplingInterval adaptive;\nadaptiveCoeffs { maxRelaxation 0; }\n"),
+                        "entry 'maxRelaxation' = 0: must be finite and > 0 (the largest relaxation "
+                        "number dt_f/tau_p)"),
+    "voidfractionMin above 1": (lambda c: edit(os.path.join(c, "CFD", "constant", "channelProperties"),
+                                               r"^voidfractionMin .*$", "voidfractionMin 1.5;"),
+                                "entry 'voidfractionMin' = 1.5: must be in (0, 1) (the smallest "
+                                "accepted void fraction)"),
 }
 
 
@@ -112,3 +157,16 @@ def test_decomposition_not_into_boxes(tmp_path):
     out = cc.run(case, np_=2, check=False)
     assert out.returncode != 0
     assert "The coupling needs the fluid mesh decomposed into boxes" in out.stdout, out.stdout[-2000:]
+
+
+def test_entry_error_gives_its_line(tmp_path):
+    """The file and line of the entry, as OpenFOAM gives them for a sub-dictionary's entry."""
+    case = cc.make_case(tmp_path / "case", dem_body=ONE, end=0.002)
+    add_entries(case, "dividedCoeffs\n{\n    nDirections 20;\n    nShells 0;\n}\n")
+    with open(coupling_file(case)) as f:
+        line = 1 + [k for k, text in enumerate(f) if "nShells" in text][0]
+    out = cc.run(case, check=False)
+    assert out.returncode != 0
+    assert ("file: %s.dividedCoeffs.nShells at line %d." % (coupling_file(case), line)
+            in out.stdout), out.stdout[-2000:]
+

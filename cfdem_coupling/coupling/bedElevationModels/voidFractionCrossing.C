@@ -5,6 +5,7 @@
 #include "voidFractionCrossing.H"
 #include "particleExchange.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryChecks.H"
 
 #include <algorithm>
 
@@ -26,16 +27,20 @@ Foam::voidFractionCrossing::voidFractionCrossing
     exchange_(exchange),
     solidFraction_
     (
-        dict.getCheckOrDefault<scalar>
+        getChecked<scalar>
         (
-            "solidFraction", 0.3, [](scalar v) { return v > 0 && v < 1; }
+            dict, "solidFraction", 0.3, [](scalar v) { return v > 0 && v < 1; },
+            "in (0, 1) (the solid fraction whose crossing, going up, is the "
+            "bed surface)"
         )
     ),
     columnWidth_
     (
-        dict.getCheckOrDefault<scalar>
+        getChecked<scalar>
         (
-            "columnWidth", 2, [](scalar v) { return v > 0 && v < GREAT; }
+            dict, "columnWidth", 2, isPositiveFinite,
+            "finite and > 0 (the smallest column width in largest particle "
+            "diameters)"
         )
     )
 {

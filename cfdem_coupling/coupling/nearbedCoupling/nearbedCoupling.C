@@ -4,6 +4,7 @@
 
 #include "nearbedCoupling.H"
 #include "channelDrive.H"
+#include "entryChecks.H"
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "OSspecific.H"
@@ -121,16 +122,21 @@ Foam::nearbedCoupling::nearbedCoupling
     selfCorrection_(false),
     smoothingLength_
     (
-        dict_.getCheckOrDefault<scalar>
+        getChecked<scalar>
         (
-            "smoothingLength", 0, [](scalar v) { return v >= 0 && v < 100; }
+            dict_, "smoothingLength", 0,
+            [](scalar v) { return v >= 0 && v < 100; },
+            "in [0, 100) (the smoothing length in largest particle "
+            "diameters; 0: off)"
         )
     ),
     checkInterval_
     (
-        dict_.getCheckOrDefault<label>
+        getWhole
         (
-            "checkInterval", 0, [](label v) { return v >= 0; }
+            dict_, "checkInterval", 0, 0, labelMax,
+            "a whole number >= 0 (coupling steps between the printed "
+            "checks; 0: at write times)"
         )
     ),
     allInputs_(dict_.getOrDefault<Switch>("allInputs", false)),
@@ -216,18 +222,32 @@ Foam::nearbedCoupling::nearbedCoupling
                 << exit(FatalIOError);
         }
         const dictionary& c = dict_.subOrEmptyDict("adaptiveCoeffs");
-        const auto positive = [](scalar v) { return v > 0 && v < GREAT; };
-        limitRelaxation_ = c.getCheckOrDefault<scalar>("maxRelaxation", 0.5, positive);
-        limitParticleCourant_ =
-            c.getCheckOrDefault<scalar>("maxParticleCourant", 0.3, positive);
-        limitFluidCourant_ = c.getCheckOrDefault<scalar>("maxFluidCourant", 0.5, positive);
-        maxDeltaT_ = c.getCheckOrDefault<scalar>
+        limitRelaxation_ = getChecked<scalar>
         (
-            "maxDeltaT", 100*dem_->timeStep(), positive
+            c, "maxRelaxation", 0.5, isPositiveFinite,
+            "finite and > 0 (the largest relaxation number dt_f/tau_p)"
         );
-        maxIncrease_ = c.getCheckOrDefault<scalar>
+        limitParticleCourant_ = getChecked<scalar>
         (
-            "maxIncrease", 1.2, [](scalar v) { return v >= 1 && v < GREAT; }
+            c, "maxParticleCourant", 0.3, isPositiveFinite,
+            "finite and > 0 (the largest particle Courant number)"
+        );
+        limitFluidCourant_ = getChecked<scalar>
+        (
+            c, "maxFluidCourant", 0.5, isPositiveFinite,
+            "finite and > 0 (the largest fluid Courant number)"
+        );
+        maxDeltaT_ = getChecked<scalar>
+        (
+            c, "maxDeltaT", 100*dem_->timeStep(), isPositiveFinite,
+            "finite and > 0 (the largest coupling step [s])"
+        );
+        maxIncrease_ = getChecked<scalar>
+        (
+            c, "maxIncrease", 1.2,
+            [](scalar v) { return std::isfinite(v) && v >= 1; },
+            "finite and >= 1 (the largest growth of the step from one "
+            "step to the next)"
         );
         const word writeControl
         (

@@ -7,6 +7,7 @@
 #include "particleExchange.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
+#include "entryChecks.H"
 
 namespace Foam
 {
@@ -23,10 +24,22 @@ Foam::dividedVoidFraction::dividedVoidFraction
 )
 :
     voidFractionModel(locator, exchange),
-    nShells_(dict.getCheckOrDefault<label>("nShells", 3, labelMinMax(1, 100))),
+    nShells_
+    (
+        getWhole
+        (
+            dict, "nShells", 3, 1, 100,
+            "a whole number in [1, 100] (the shells of equal volume a "
+            "particle is cut into)"
+        )
+    ),
     nDirections_
     (
-        dict.getCheckOrDefault<label>("nDirections", 20, labelMinMax(2, 1000))
+        getWhole
+        (
+            dict, "nDirections", 20, 2, 1000,
+            "a whole number in [2, 1000] (the parts of each shell)"
+        )
     ),
     caps_(false)
 {
@@ -60,13 +73,11 @@ Foam::dividedVoidFraction::dividedVoidFraction
         }
     }
 
-    if (nDirections_ % 2)
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'nDirections' must be even (the directions come in "
-            << "antipodal pairs), got " << nDirections_
-            << exit(FatalIOError);
-    }
+    checkEntry
+    (
+        dict, "nDirections", nDirections_, [](label n) { return n % 2 == 0; },
+        "even (the directions come in antipodal pairs)"
+    );
 
     using constant::mathematical::pi;
     const scalar golden = pi*(3 - std::sqrt(5.0));
