@@ -134,6 +134,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/bedElevationModels/bedElevationModel.C"
   "${_coupling}/bedElevationModels/voidFractionCrossing.C"
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"
+  "${_coupling}/inputChecks/demScript.C"
   "${_coupling}/nearbedCoupling/nearbedCoupling.C")
 set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/coupledParticles" "${_coupling}/particleLocator" "${_coupling}/particleExchange"

@@ -2,10 +2,13 @@
 (the entry, the value, the particle), before any step is taken."""
 import os
 import re
+import shutil
+import subprocess
 
 import pytest
 
 from nearbedlib import coupled_case as cc
+from nearbedlib import environment
 
 ONE = cc.particle_lines([(0.005, 0.0025, 0.005)], 1e-3, 2500.0)
 
@@ -35,6 +38,7 @@ def add_entries(case, text):
 def bed_coupled(case):
     """The fix reads the bed elevation from the fluid side (model A2, bed coupled)."""
     edit(dem_file(case), r"model standard (.*) fluid coupled", r"model A2 \1 fluid coupled bed coupled")
+
 
 
 CASES = {
@@ -121,6 +125,13 @@ CASES = {
                                                r"^voidfractionMin .*$", "voidfractionMin 1.5;"),
                                 "entry 'voidfractionMin' = 1.5: must be in (0, 1) (the smallest "
                                 "accepted void fraction)"),
+    # demVariables: only the script's index variables take the value given
+    "demVariables unknown": (lambda c: (add_entries(c, "demVariables { theta 0.3; }\n"),
+                                        edit(dem_file(c), r"^units si$", "variable thetas index 0.1\nunits si")),
+                             "entry 'demVariables' theta: the DEM script in.coupled defines no index "
+                             "variable theta, so the value given is not used as such: give one of "
+                             "its index variables (thetas), or define it in the script (variable "
+                             "theta index <default>)"),
 }
 
 
@@ -169,4 +180,54 @@ def test_entry_error_gives_its_line(tmp_path):
     assert out.returncode != 0
     assert ("file: %s.dividedCoeffs.nShells at line %d." % (coupling_file(case), line)
             in out.stdout), out.stdout[-2000:]
+
+
+def test_dem_variables_of_included_files(tmp_path):
+    """An index variable of a file the script includes by a variable's value takes the value
+    given; an unknown name is refused, listing the index variables of the script and its files."""
+    case = cc.make_case(tmp_path / "case", dem_body=ONE, end=0.002,
+                        coupling={"demVariables": "{ diameter 0.0008; }"})
+    with open(os.path.join(case, "DEM", "grain.include"), "w") as f:
+        f.write("variable diameter index 0.001   # grain diameter (m)\n")
+    edit(dem_file(case), r"^units si$", "variable part index grain\ninclude ${part}.include\nunits si")
+    edit(dem_file(case), r"diameter 0\.001 ", "diameter ${diameter} ")
+    cc.run(case, check=True)
+    assert "set atom 1 diameter 0.0008" in open(os.path.join(case, "DEM", "log.liggghts")).read()
+
+    edit(coupling_file(case), r"diameter 0\.0008", "diametre 0.0008")
+    out = cc.run(case, check=False)
+    assert out.returncode != 0
+    assert ("entry 'demVariables' diametre: the DEM script in.coupled (with grain.include) defines "
+            "no index variable diametre, so the value given is not used as such: give one of its "
+            "index variables (part diameter)") in out.stdout, out.stdout[-2000:]
+
+
+BEDLOAD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "bedload")
+
+
+def run_bedload(case):
+    """cases/bedload's Allrun for one fluid step on one rank; the solver's log."""
+    env = cc.foam_env()
+    env["PATH"] = str(environment.build_dir() / "bin") + os.pathsep + env.get("PATH", "")
+    subprocess.run([os.path.join(case, "Allrun"), "-np", "1", "-end", "0.0005"], env=env,
+                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    with open(os.path.join(case, "CFD", "log.nearbedFoam")) as f:
+        return f.read()
+
+
+def copy_bedload(tmp_path):
+    case = str(tmp_path / "bedload")
+    shutil.copytree(BEDLOAD, case, ignore=shutil.ignore_patterns("processor*", "postProcessing"))
+    return case
+
+
+def test_bedload_negative_dem_step(tmp_path):
+    """dtdem of the bedload case's demVariables below 0 is refused by its DEM script (it would
+    take the step derived from nhertz instead)."""
+    case = copy_bedload(tmp_path)
+    edit(os.path.join(case, "CFD", "constant", "couplingProperties"), r"^(\s*dtdem\s+).*;", r"\g<1>-1;")
+    log = run_bedload(case)
+    assert ("grains.include: dtdem=-1: expected a DEM time step > 0 (s), or 0 for the step derived "
+            "from nhertz\nERROR: Illegal quit command") in log, log[-2000:]
+    assert "Time = 0.0005" not in log
 

@@ -29,6 +29,7 @@ SourceFiles
 #define nearbed_liggghtsLink_H
 
 #include <mpi.h>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,6 +69,10 @@ public:
 
         //- Index-style variables defined before the script (-var name value)
         std::vector<std::pair<std::string, std::string>> variables;
+
+        //- Called after the script, before LIGGGHTS' init (whose checks of
+        //  the atoms stop at the first bad one without naming it)
+        std::function<void(const liggghtsLink&)> afterScript;
     };
 
     //- What the fix needs from the coupling
@@ -215,6 +220,23 @@ public:
 
         //- Set property handle of local atom i to value[0 .. width-1]
         void setProperty(int handle, int i, const double* value);
+
+
+    // What the DEM script left (the coupling's start-up checks)
+
+        //- The value of variable name (index, string, loop: those that
+        //  need no evaluation); false if there is none
+        bool variable(const std::string& name, std::string& value) const;
+
+        //- The processor grid of the last processors command (0 for *)
+        //  and the grid in use
+        void processorGrid(int requested[3], int used[3]) const;
+
+        //- The boundary of each face of the box: p, f, s or m
+        void boundary(char style[3][2]) const;
+
+        //- Whether a pair style acts between the atoms (not pair_style none)
+        bool contacts() const;
 };
 
 } // End namespace nearbed

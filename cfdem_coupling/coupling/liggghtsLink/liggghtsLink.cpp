@@ -21,12 +21,14 @@
 #include "fix_gravity.h"
 #include "fix_nearbed_drag.h"
 #include "fix_property_atom.h"
+#include "force.h"
 #include "group.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "update.h"
+#include "variable.h"
 
 using namespace LAMMPS_NS;
 
@@ -156,6 +158,7 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
             lmp_->input->one(("processors " + opts_.processors).c_str());
         }
         lmp_->input->file(opts_.script.c_str());
+        if (opts_.afterScript) opts_.afterScript(*this);
         // settle the fixes' derived settings (gravity vector, property
         // fixes) before the coupling reads them
         lmp_->init();
@@ -390,5 +393,45 @@ void liggghtsLink::setProperty(int handle, int i, const double* value)
         a[0] = value[0]; a[1] = value[1]; a[2] = value[2];
     }
 }
+
+
+bool liggghtsLink::variable(const std::string& name, std::string& value) const
+{
+    Variable& v = *lmp_->input->variable;
+    std::vector<char> n(name.begin(), name.end());
+    n.push_back('\0');
+    const int ivar = v.find(n.data());
+    if (ivar < 0 || v.equalstyle(ivar) || v.atomstyle(ivar)) return false;
+    const char* s = v.retrieve(n.data());
+    if (!s) return false;
+    value = s;
+    return true;
+}
+
+
+void liggghtsLink::processorGrid(int requested[3], int used[3]) const
+{
+    for (int d = 0; d < 3; ++d)
+    {
+        requested[d] = lmp_->comm->user_procgrid[d];
+        used[d] = lmp_->comm->procgrid[d];
+    }
+}
+
+
+void liggghtsLink::boundary(char style[3][2]) const
+{
+    static const char names[] = "pfsm";
+    for (int d = 0; d < 3; ++d)
+    {
+        for (int side = 0; side < 2; ++side)
+        {
+            style[d][side] = names[lmp_->domain->boundary[d][side]];
+        }
+    }
+}
+
+
+bool liggghtsLink::contacts() const { return lmp_->force->pair != nullptr; }
 
 } // End namespace nearbed

@@ -5,6 +5,7 @@
 #include "nearbedCoupling.H"
 #include "channelDrive.H"
 #include "entryChecks.H"
+#include "demScript.H"
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "OSspecific.H"
@@ -538,6 +539,13 @@ void Foam::nearbedCoupling::startDem()
     }
     opts.variables.push_back({"nearbed_resume", resume ? "1" : "0"});
     opts.variables.push_back({"nearbed_restart", resume ? restart : fileName("none")});
+    // What the script left, before LIGGGHTS' init: the demVariables are its
+    // index variables
+    opts.afterScript = [&](const nearbed::liggghtsLink& dem)
+    {
+        const demScript script(dir, opts.script, dem);
+        checkDemVariables(vars, script);
+    };
 
     try
     {
