@@ -135,6 +135,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/bedElevationModels/voidFractionCrossing.C"
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"
   "${_coupling}/inputChecks/demScript.C"
+  "${_coupling}/inputChecks/particleChecks.C"
   "${_coupling}/nearbedCoupling/nearbedCoupling.C")
 set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/coupledParticles" "${_coupling}/particleLocator" "${_coupling}/particleExchange"

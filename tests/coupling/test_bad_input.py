@@ -40,6 +40,26 @@ def bed_coupled(case):
     edit(dem_file(case), r"model standard (.*) fluid coupled", r"model A2 \1 fluid coupled bed coupled")
 
 
+def read_data(case, atoms, velocities=()):
+    """The DEM script reads its box and atoms (id type diameter density x y z) from bed.data."""
+    text = ("LAMMPS data file\n\n%d atoms\n1 atom types\n\n0 0.01 xlo xhi\n0 0.005 ylo yhi\n"
+            "0 0.01 zlo zhi\n\nAtoms\n\n%s\n" % (len(atoms), "\n".join(atoms)))
+    if velocities:
+        text += "\nVelocities\n\n%s\n" % "\n".join(velocities)
+    with open(os.path.join(case, "DEM", "bed.data"), "w") as f:
+        f.write(text)
+    edit(dem_file(case), r"^region box .*\ncreate_box 1 box\n(.*\n)*?neighbor", "read_data bed.data\nneighbor")
+
+
+def grains(*lines):
+    """Two valid grains of D = 1 mm, and the lines of others (ids from 3)."""
+    return ["1 1 1e-3 2500 0.002 0.0025 0.003", "2 1 1e-3 2500 0.006 0.0025 0.003"] + list(lines)
+
+
+BAD_ATOMS = "Atoms of the DEM that no run can start from: correct them in the DEM script in.coupled"
+OVERLAP = ("more than 0.5 (the centre of one inside the other: a contact at rest overlaps by far "
+           "less)")
+
 
 CASES = {
     "step ratio": (lambda c: edit(dem_file(c), r"^timestep .*$", "timestep 0.0003"),
@@ -132,13 +152,41 @@ CASES = {
                              "variable theta, so the value given is not used as such: give one of "
                              "its index variables (thetas), or define it in the script (variable "
                              "theta index <default>)"),
+    # the DEM's processor grid is the fluid's with demProcessors matchFluid
+    "processors in the script": (lambda c: edit(dem_file(c), r"^region box", "processors * * 1\nregion box"),
+                                 "The DEM script in.coupled sets its own processor grid (processors "
+                                 "* * 1, in use 1 1 1), but with demProcessors matchFluid "
+                                 "(couplingProperties, the default) the coupling gives LIGGGHTS the "
+                                 "fluid's grid 1 1 1: remove the processors command from the script, "
+                                 "or set demProcessors script"),
+    # the atoms, named before the first step (contacts: overlaps are forces)
+    "nan coordinate": (lambda c: read_data(c, grains("3 1 1e-3 2500 nan 0.0025 0.007")),
+                       BAD_ATOMS + " or the file it reads (bed.data)\n"
+                       "    atom 3 (bed.data line 14, Atoms): x = nan is not a finite number\n"),
+    "nan velocity": (lambda c: read_data(c, grains(), ["1 0 0 0 0 0 0", "2 0 nan 0 0 0 0"]),
+                     "    atom 2 (bed.data line 18, Velocities): vy = nan is not a finite number\n"
+                     "    atom 2: velocity (0 nan 0) is not finite\n"),
+    "zero radius": (lambda c: read_data(c, grains("3 1 0 2500 0.004 0.0025 0.007")),
+                    "    atom 3: radius 0: must be finite and > 0 (a particle of the coupling has a "
+                    "volume)\n"),
+    "nan density": (lambda c: read_data(c, grains("3 1 1e-3 nan 0.004 0.0025 0.007")),
+                    "    atom 3 (bed.data line 14, Atoms): density = nan is not a finite number\n"
+                    "    atom 3: mass nan: must be finite and > 0 (density nan)\n"),
+    "outside the box": (lambda c: open(dem_file(c), "a").write("set atom 1 z 0.012\n"),
+                        BAD_ATOMS + "\n    atom 1: z = 0.012 is outside the DEM box (0 to 0.01, "
+                        "boundary f)\n"),
+    "overlap": (lambda c: read_data(c, grains("3 1 1e-3 2500 0.0061 0.0025 0.003")),
+                "    atoms 2 and 3 overlap by 0.0009 = 0.9 of the smaller diameter 0.001, " + OVERLAP),
+    "overlap across the periodic face": (
+        lambda c: read_data(c, grains("3 1 1e-3 2500 0.0098 0.0025 0.008", "4 1 1e-3 2500 0.0001 0.0025 0.008")),
+        "    atoms 3 and 4 overlap by 0.0007 = 0.7 of the smaller diameter 0.001, " + OVERLAP),
 }
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_bad_input_is_named(tmp_path, name):
     change, message = CASES[name]
-    case = cc.make_case(tmp_path / "case", dem_body=ONE, end=0.002)
+    case = cc.make_case(tmp_path / "case", dem_body=ONE, end=0.002, contacts={"friction": 0.5})
     change(str(case))
     out = cc.run(case, check=False)
     assert out.returncode != 0, out.stdout[-2000:]
@@ -231,3 +279,43 @@ def test_bedload_negative_dem_step(tmp_path):
             "from nhertz\nERROR: Illegal quit command") in log, log[-2000:]
     assert "Time = 0.0005" not in log
 
+
+def test_bedload_bad_bed_data(tmp_path):
+    """The saved bed with a nan coordinate and a grain moved 0.1 D from another: both named, with
+    the data file, before the first step."""
+    case = copy_bedload(tmp_path)
+    data = os.path.join(case, "DEM", "bed", "small.data")
+    with open(data) as f:
+        lines = f.read().split("\n")
+    first, end = lines.index("Atoms") + 2, lines.index("Velocities")
+    row = {int(lines[k].split()[0]): k for k in range(first, end) if lines[k].strip()}
+    w5 = lines[row[5]].split()
+    w5[4] = "nan"
+    lines[row[5]] = " ".join(w5)
+    w1, w3 = lines[row[1]].split(), lines[row[3]].split()
+    w3[4:7] = ["%.17g" % (float(w1[4]) + 1e-4), w1[5], w1[6]]
+    lines[row[3]] = " ".join(w3)
+    with open(data, "w") as f:
+        f.write("\n".join(lines))
+    log = run_bedload(case)
+    assert ("Atoms of the DEM that no run can start from: correct them in the DEM script in.bedload "
+            "(with grains.include, bed/small.include, contacts.include) or the file it reads "
+            "(bed/small.data)\n") in log, log[-3000:]
+    assert ("    atom 5 (bed/small.data line %d, Atoms): x = nan is not a finite number\n"
+            % (row[5] + 1)) in log
+    assert "    atoms 1 and 3 overlap by 0.0009 = 0.9 of the smaller diameter 0.001, " + OVERLAP in log
+    assert "Time = 0.0005" not in log
+
+
+def test_overlaps_across_ranks(tmp_path):
+    """2 ranks: a pair astride the processor face (x = 0.005) and one astride the periodic face,
+    each named once."""
+    case = cc.make_case(tmp_path / "case", end=0.002, contacts={"friction": 0.5}, decompose=(2, 1, 1))
+    read_data(case, grains("3 1 1e-3 2500 0.00485 0.0025 0.007", "4 1 1e-3 2500 0.00515 0.0025 0.007",
+                           "5 1 1e-3 2500 0.0099 0.0025 0.009", "6 1 1e-3 2500 0.0002 0.0025 0.009"))
+    out = cc.run(case, np_=2, check=False)
+    assert out.returncode != 0
+    for pair in ("3 and 4", "5 and 6"):
+        line = "    atoms %s overlap by 0.0007 = 0.7 of the smaller diameter 0.001, %s" % (pair, OVERLAP)
+        assert out.stdout.count(line) == 1, out.stdout[-2000:]
+    assert out.stdout.count(" overlap by ") == 2

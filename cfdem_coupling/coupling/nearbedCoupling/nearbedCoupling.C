@@ -6,6 +6,7 @@
 #include "channelDrive.H"
 #include "entryChecks.H"
 #include "demScript.H"
+#include "particleChecks.H"
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "OSspecific.H"
@@ -540,11 +541,14 @@ void Foam::nearbedCoupling::startDem()
     opts.variables.push_back({"nearbed_resume", resume ? "1" : "0"});
     opts.variables.push_back({"nearbed_restart", resume ? restart : fileName("none")});
     // What the script left, before LIGGGHTS' init: the demVariables are its
-    // index variables
+    // index variables, the processor grid the one given, no atom is one no
+    // run can start from
     opts.afterScript = [&](const nearbed::liggghtsLink& dem)
     {
         const demScript script(dir, opts.script, dem);
         checkDemVariables(vars, script);
+        checkProcessorGrid(dem, opts.processors, script);
+        checkParticles(mesh_, dem, exchange_(), script);
     };
 
     try
