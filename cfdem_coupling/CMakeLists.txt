@@ -131,19 +131,19 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/voidFractionModels/divided/dividedVoidFraction.C"
   "${_coupling}/particleInputs/particleInputs.C"
   "${_coupling}/particleInputs/particleInterpolation.C"
+  "${_coupling}/inputChecks/demScript.C"
+  "${_coupling}/inputChecks/particleChecks.C"
   "${_coupling}/bedElevationModels/bedElevationModel.C"
   "${_coupling}/bedElevationModels/voidFractionCrossing.C"
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"
-  "${_coupling}/inputChecks/demScript.C"
-  "${_coupling}/inputChecks/particleChecks.C"
   "${_coupling}/nearbedCoupling/nearbedCoupling.C")
 set(NEARBED_COUPLING_INCLUDES
+  "${_coupling}/inputChecks"
   "${_coupling}/coupledParticles" "${_coupling}/particleLocator" "${_coupling}/particleExchange"
   "${_coupling}/voidFractionModels/voidFractionModel" "${_coupling}/voidFractionModels/centre"
   "${_coupling}/voidFractionModels/divided" "${_coupling}/particleInputs"
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
-  "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
-  "${_coupling}/inputChecks")
+  "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange")
 
 nearbed_openfoam_app(nearbedFoam
   SOURCES nearbedFoam/nearbedFoam.C nearbedFoam/channelDrive/channelDrive.C ${NEARBED_COUPLING_SOURCES}

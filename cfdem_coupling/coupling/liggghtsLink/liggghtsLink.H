@@ -51,6 +51,10 @@ public:
     //- How LIGGGHTS is started
     struct options
     {
+        //- Called after the script, before LIGGGHTS' init (whose checks of
+        //  the atoms stop at the first bad one without naming it)
+        std::function<void(const liggghtsLink&)> afterScript;
+
         //- Directory LIGGGHTS works in (absolute)
         std::string directory;
 
@@ -69,10 +73,6 @@ public:
 
         //- Index-style variables defined before the script (-var name value)
         std::vector<std::pair<std::string, std::string>> variables;
-
-        //- Called after the script, before LIGGGHTS' init (whose checks of
-        //  the atoms stop at the first bad one without naming it)
-        std::function<void(const liggghtsLink&)> afterScript;
     };
 
     //- What the fix needs from the coupling

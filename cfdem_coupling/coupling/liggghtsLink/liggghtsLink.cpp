@@ -158,9 +158,9 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
             lmp_->input->one(("processors " + opts_.processors).c_str());
         }
         lmp_->input->file(opts_.script.c_str());
-        if (opts_.afterScript) opts_.afterScript(*this);
         // settle the fixes' derived settings (gravity vector, property
         // fixes) before the coupling reads them
+        if (opts_.afterScript) opts_.afterScript(*this);
         lmp_->init();
     });
 
