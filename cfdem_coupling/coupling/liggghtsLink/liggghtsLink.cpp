@@ -22,6 +22,7 @@
 #include "fix_gravity.h"
 #include "fix_nearbed_drag.h"
 #include "fix_property_atom.h"
+#include "force.h"
 #include "group.h"
 #include "input.h"
 #include "lammps.h"
@@ -30,6 +31,7 @@
 #include "output.h"
 #include "dump.h"
 #include "update.h"
+#include "variable.h"
 
 using namespace LAMMPS_NS;
 
@@ -163,6 +165,7 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
         if (opts_.resumed) cutAppendedDumps();
         // settle the fixes' derived settings (gravity vector, property
         // fixes) before the coupling reads them
+        if (opts_.afterScript) opts_.afterScript(*this);
         lmp_->init();
     });
 
@@ -484,5 +487,45 @@ void liggghtsLink::setProperty(int handle, int i, const double* value)
         a[0] = value[0]; a[1] = value[1]; a[2] = value[2];
     }
 }
+
+
+bool liggghtsLink::variable(const std::string& name, std::string& value) const
+{
+    Variable& v = *lmp_->input->variable;
+    std::vector<char> n(name.begin(), name.end());
+    n.push_back('\0');
+    const int ivar = v.find(n.data());
+    if (ivar < 0 || v.equalstyle(ivar) || v.atomstyle(ivar)) return false;
+    const char* s = v.retrieve(n.data());
+    if (!s) return false;
+    value = s;
+    return true;
+}
+
+
+void liggghtsLink::processorGrid(int requested[3], int used[3]) const
+{
+    for (int d = 0; d < 3; ++d)
+    {
+        requested[d] = lmp_->comm->user_procgrid[d];
+        used[d] = lmp_->comm->procgrid[d];
+    }
+}
+
+
+void liggghtsLink::boundary(char style[3][2]) const
+{
+    static const char names[] = "pfsm";
+    for (int d = 0; d < 3; ++d)
+    {
+        for (int side = 0; side < 2; ++side)
+        {
+            style[d][side] = names[lmp_->domain->boundary[d][side]];
+        }
+    }
+}
+
+
+bool liggghtsLink::contacts() const { return lmp_->force->pair != nullptr; }
 
 } // End namespace nearbed
