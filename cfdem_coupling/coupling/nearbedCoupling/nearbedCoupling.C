@@ -16,6 +16,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <sys/statvfs.h>
 #include <unistd.h>
 #include <cstdio>
 #include <stdexcept>
@@ -563,7 +564,7 @@ void Foam::nearbedCoupling::startDem()
     {
         FatalErrorInFunction
             << "The fluid starts at t = " << runTime_.timeName()
-            << " but there is no DEM restart " << restart
+            << " but there is no DEM restart " << restart.c_str()
             << " written with it"
             << (isFile(demRestart(true))
                 ? ": the write of that time was interrupted (the run was killed "
@@ -1492,8 +1493,23 @@ void Foam::nearbedCoupling::written(const bool fieldsWritten)
         FatalErrorInFunction
             << "The fields of t = " << runTime_.timeName() << " could not be "
             << "written (is the disk full?): the DEM restart "
-            << demRestart(true) << " is left unfinished, and a resume starts "
+            << demRestart(true).c_str() << " is left unfinished, and a resume starts "
             << "from the write before" << exit(FatalError);
+    }
+    // LIGGGHTS does not check its writes: a restart written while the disk
+    // filled up is cut short, and leaves no space behind it
+    struct statvfs disk;
+    if
+    (
+        Pstream::master() && ::statvfs(demRestart(true).c_str(), &disk) == 0
+     && disk.f_bfree == 0
+    )
+    {
+        FatalErrorInFunction
+            << "The disk holding " << demRestart(true).c_str() << " is full: "
+            << "the DEM restart of t = " << runTime_.timeName() << " may be cut "
+            << "short and is left unfinished; free space and resume from the "
+            << "write before" << exit(FatalError);
     }
     // the time is complete: a resume may start from it
     if (Pstream::master() && !mv(demRestart(true), demRestart(false)))
