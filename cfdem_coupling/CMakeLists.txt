@@ -145,7 +145,8 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/voidFractionModels/divided" "${_coupling}/particleInputs"
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
   "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
-  "${_coupling}/recordSegments")
+  "${_coupling}/recordSegments"
+  "${NEARBED_ROOT}/liggghts_src")
 
 nearbed_openfoam_app(nearbedFoam
   SOURCES nearbedFoam/nearbedFoam.C nearbedFoam/channelDrive/channelDrive.C ${NEARBED_COUPLING_SOURCES}

@@ -4,6 +4,7 @@
 
 #include "fix_nearbed_drag.h"
 #include "nearbed_drag_batch.h"
+#include "nearbed_exchange.h"
 
 #include <cerrno>
 #include <cfloat>
@@ -33,11 +34,11 @@ namespace law = nearbed::drag;
 
 namespace {
 
-// Names of the per-atom properties that the coupling writes (fix property/atom variable names).
-const char *const kPropertyFluidVelocity = "nearbed_uf";
-const char *const kPropertyVoidFraction = "nearbed_voidfraction";
-const char *const kPropertyBedElevation = "nearbed_zbed";
-const char *const kPropertyPressureForce = "nearbed_fpg";
+// Names of the per-atom properties that the coupling writes (nearbed_exchange.h)
+using nearbed::exchange::kPropertyFluidVelocity;
+using nearbed::exchange::kPropertyVoidFraction;
+using nearbed::exchange::kPropertyBedElevation;
+using nearbed::exchange::kPropertyPressureForce;
 
 // Defaults of the bed-surface estimator, in units of the largest particle diameter.
 const double kBedBinPerDiameter = 2.0;

@@ -1,10 +1,15 @@
 /* ----------------------------------------------------------------------
    nearbed: C interface to the drag laws of nearbed_drag_law.h, so that Python (ctypes) evaluates
    the scalar laws that define the fix's (the fix evaluates them over packed arrays, on AVX2 with
-   the vector exp/log: equal to a few units in the last place). Built as libnearbed_drag.so.
+   the vector exp/log: equal to a few units in the last place), and to what the fix and the
+   coupling share (nearbed_exchange.h). Built as libnearbed_drag.so.
 ---------------------------------------------------------------------- */
 
 #include "nearbed_drag_law.h"
+#include "nearbed_exchange.h"
+
+#include <cmath>
+#include <cstring>
 
 namespace law = nearbed::drag;
 
@@ -59,6 +64,32 @@ void nearbed_default_parameters(double *alpha, double *beta1, double *beta2, dou
 {
   const law::Parameters p;
   *alpha = p.alpha; *beta1 = p.beta1; *beta2 = p.beta2; *eps_min = p.eps_min;
+}
+
+//- The per-atom property i that the coupling sets and the fix reads (0 fluid velocity, 1 void
+//  fraction, 2 bed elevation, 3 pressure-gradient force), NULL when out of range
+const char *nearbed_property_name(int i)
+{
+  namespace x = nearbed::exchange;
+  const char *names[] = {x::kPropertyFluidVelocity, x::kPropertyVoidFraction,
+                         x::kPropertyBedElevation, x::kPropertyPressureForce};
+  return (i >= 0 && i < 4) ? names[i] : nullptr;
+}
+
+//- A limit of the coupling's checks by name (relaxation, fluid_relaxation, particle_courant,
+//  fluid_courant, cell_particle_volume); NaN for another name
+double nearbed_coupling_limit(const char *name)
+{
+  namespace x = nearbed::exchange;
+  const struct { const char *name; double value; } limits[] = {
+      {"relaxation", x::kRelaxationLimit},
+      {"fluid_relaxation", x::kFluidRelaxationLimit},
+      {"particle_courant", x::kParticleCourantLimit},
+      {"fluid_courant", x::kFluidCourantLimit},
+      {"cell_particle_volume", x::kCellParticleVolumeLimit}};
+  for (const auto &l : limits)
+    if (name && std::strcmp(name, l.name) == 0) return l.value;
+  return std::nan("");
 }
 
 }  // extern "C"

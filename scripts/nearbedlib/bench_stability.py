@@ -100,7 +100,6 @@ RHO_F, NU_WATER, G = 1000.0, 1e-6, 9.81
 PACKED_THETA = 0.05       # Shields number of the packed bed: below every law's threshold
 PACKED_END = 3.0          # simulated seconds (the oscillation at relaxation 5.5 shows in 1 s)
 PACKED_PHI_RMS = 1e-3     # rms of Phi(t) over the second half beyond which the bed moved
-COUPLING_RELAXATION_LIMIT = 0.7   # the coupling's warning (kRelaxationLimit, nearbedCoupling.C)
 
 
 # ------------------------------------------------------------------------------ classification
@@ -908,7 +907,7 @@ def _theory(ax, kind, scheme):
             if kind == "settle":
                 ax.plot(k / ((1 + s) * a), res, "m" + ls, lw=0.8, label=f"h (1+s) = {k}")
     elif kind == "packedbed":
-        ax.axhline(COUPLING_RELAXATION_LIMIT, color="k", ls="--", lw=0.8,
+        ax.axhline(drag_law.coupling_limit("relaxation"), color="k", ls="--", lw=0.8,
                    label="the coupling's warning")
     elif scheme != "exponential" and (kind == "bed" or scheme == "frozen"):
         a = wall_factor(0.5) if kind == "bed" else correction("standard", 10.0, COUPLED_RE)

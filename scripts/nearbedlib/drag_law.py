@@ -37,6 +37,10 @@ def _load():
         lib.nearbed_wall_factor.argtypes = [ctypes.c_int, dp, dp]
         lib.nearbed_cheng_g.argtypes = [ctypes.c_int, dp, dp]
         lib.nearbed_default_parameters.argtypes = [dp, dp, dp, dp]
+        lib.nearbed_property_name.restype = ctypes.c_char_p
+        lib.nearbed_property_name.argtypes = [ctypes.c_int]
+        lib.nearbed_coupling_limit.restype = ctypes.c_double
+        lib.nearbed_coupling_limit.argtypes = [ctypes.c_char_p]
         _lib = lib
     return _lib
 
@@ -48,6 +52,23 @@ def _ptr(a):
 def models():
     lib = _load()
     return [lib.nearbed_model_name(i).decode() for i in range(lib.nearbed_model_count())]
+
+
+def property_names():
+    """The per-atom properties the coupling sets and fix nearbed/drag reads (nearbed_exchange.h):
+    fluid velocity, void fraction, bed elevation, pressure-gradient force."""
+    lib = _load()
+    return [lib.nearbed_property_name(i).decode() for i in range(4)]
+
+
+def coupling_limit(name):
+    """A limit of the coupling's checks (nearbed_exchange.h): relaxation, fluid_relaxation,
+    particle_courant, fluid_courant or cell_particle_volume."""
+    value = _load().nearbed_coupling_limit(name.encode())
+    if math.isnan(value):
+        raise ValueError(f"no coupling limit '{name}': expected relaxation, fluid_relaxation, "
+                         "particle_courant, fluid_courant or cell_particle_volume")
+    return value
 
 
 def default_parameters():

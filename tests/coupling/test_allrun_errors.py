@@ -34,7 +34,7 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-drive gradient|slope|flowRate] [-bed bed/NAME] [-couple N] [-dt SECONDS] "
          "[-mesh NXxNYxNZ] [-voidfraction centre|divided] [-shift D]")
 BEDS = "DEM/ has: bed/small bed/smooth"
-# the fluid Courant limit of the coupling (kFluidCourantLimit in nearbedCoupling.C)
+# the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
 
 
@@ -128,9 +128,8 @@ def courant_error(theta, co, umax, dx, lower, couple=25, dt="2e-5", dtf="0.0005"
 
 
 def test_courant_limit_from_the_coupling():
-    source = (environment.REPO / "cfdem_coupling" / "coupling" / "nearbedCoupling" /
-              "nearbedCoupling.C").read_text()
-    assert re.search(r"kFluidCourantLimit = (\S+);", source).group(1) == str(COURANT_LIMIT)
+    from nearbedlib import drag_law
+    assert drag_law.coupling_limit("fluid_courant") == float(COURANT_LIMIT)
 
 
 @pytest.mark.parametrize("theta", [50, 3])

@@ -291,11 +291,11 @@ def test_csv_round_trip_and_update_of_one_scenario(tmp_path, monkeypatch):
 
 
 def test_the_maps_coupling_limit_is_the_solvers():
-    """The map draws the coupling's relaxation-number warning; it must be the constant the
-    solver warns with (kRelaxationLimit in nearbedCoupling.C)."""
+    """The map draws the coupling's relaxation-number warning, read through the C interface:
+    it must be the constant the solver warns with (kRelaxationLimit in nearbed_exchange.h)."""
     import re
     from pathlib import Path
-    src = (Path(__file__).resolve().parents[2] / "cfdem_coupling" / "coupling" / "nearbedCoupling"
-           / "nearbedCoupling.C").read_text()
-    value = re.search(r"const Foam::scalar kRelaxationLimit = ([0-9.eE+-]+);", src)
-    assert value and float(value.group(1)) == bs.COUPLING_RELAXATION_LIMIT
+    from nearbedlib import drag_law
+    src = (Path(__file__).resolve().parents[2] / "liggghts_src" / "nearbed_exchange.h").read_text()
+    value = re.search(r"constexpr double kRelaxationLimit = ([0-9.eE+-]+);", src)
+    assert value and float(value.group(1)) == drag_law.coupling_limit("relaxation")

@@ -38,3 +38,24 @@ def test_a2_constants_are_passed_through():
 def test_unknown_model_is_named():
     with pytest.raises(ValueError, match="unknown drag model 'cheng'"):
         drag_law.correction("cheng", 1.0, 1.0)
+
+
+def test_what_the_fix_and_the_coupling_share():
+    """The property names and the coupling's limits reach Python as nearbed_exchange.h has them
+    (the header parsed here independently of the C interface)."""
+    import re
+    from pathlib import Path
+    header = (Path(__file__).resolve().parents[2] / "liggghts_src" / "nearbed_exchange.h").read_text()
+    names = dict(re.findall(r'constexpr const char \*(kProperty\w+) = "(\w+)";', header))
+    assert drag_law.property_names() == [names[k] for k in (
+        "kPropertyFluidVelocity", "kPropertyVoidFraction", "kPropertyBedElevation",
+        "kPropertyPressureForce")]
+    limits = dict(re.findall(r"constexpr double (k\w+Limit) = ([0-9.eE+-]+);", header))
+    for name, const in (("relaxation", "kRelaxationLimit"),
+                        ("fluid_relaxation", "kFluidRelaxationLimit"),
+                        ("particle_courant", "kParticleCourantLimit"),
+                        ("fluid_courant", "kFluidCourantLimit"),
+                        ("cell_particle_volume", "kCellParticleVolumeLimit")):
+        assert drag_law.coupling_limit(name) == float(limits[const]), name
+    with pytest.raises(ValueError, match="no coupling limit 'courant'"):
+        drag_law.coupling_limit("courant")

@@ -60,7 +60,7 @@ public:
 
     virtual ~bedElevationModel() = default;
 
-    virtual word property() const { return "nearbed_zbed"; }
+    virtual word property() const { return nearbed::exchange::kPropertyBedElevation; }
     virtual label width() const { return 1; }
 
     //- Settings, for the echo at start-up

@@ -12,6 +12,7 @@
 #include "OSspecific.H"
 #include "OStringStream.H"
 #include "recordSegments.H"
+#include "nearbed_exchange.h"
 
 #include <cerrno>
 #include <cmath>
@@ -35,19 +36,13 @@ const char* const kEntries[] =
     "staticParticles", "couplingInterval", "adaptiveCoeffs"
 };
 
-// Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md). The
-// relaxation number: the stability map's loose cluster of 8 spheres (`nearbed bench
-// stability`) was stable with momentumSource semiImplicit to dt_f/tau_p = 10, but its packed
-// bed (the bedload case below its threshold) is not: standard, A1 and A2 rest up to 0.62 and
-// rock back and forth from 0.73; ewy rests up to 2.05 by this largest value, which is that of
-// its buried grains (A 14 at the bed's void fraction, 3.6 at the surface). The fluid relaxation
-// number, with momentumSource explicit: stable to 6.6, oscillating from 15 (at Re_p = 0.01,
-// where the viscous step spreads a cell's momentum: the limit keeps a margin below 6.6)
-const Foam::scalar kRelaxationLimit = 0.7;    // dt_f/tau_p
-const Foam::scalar kFluidRelaxationLimit = 5; // dt_f sum(3 pi mu D A)/(rho_f eps V), explicit
-const Foam::scalar kParticleCourantLimit = 0.5;
-const Foam::scalar kFluidCourantLimit = 1;
-const Foam::scalar kCellParticleVolumeLimit = 2;
+// Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md), shared with
+// fix nearbed/drag and Python
+using nearbed::exchange::kRelaxationLimit;
+using nearbed::exchange::kFluidRelaxationLimit;
+using nearbed::exchange::kParticleCourantLimit;
+using nearbed::exchange::kFluidCourantLimit;
+using nearbed::exchange::kCellParticleVolumeLimit;
 
 // Conservation of the particle volume in the field is exact up to round-off;
 // beyond this relative error it is a failure

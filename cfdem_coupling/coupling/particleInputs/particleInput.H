@@ -38,6 +38,7 @@ SourceFiles
 #include "volFields.H"
 #include "particleInterpolation.H"
 #include "coupledParticles.H"
+#include "nearbed_exchange.h"
 #include "channelDrive.H"
 
 namespace Foam
@@ -132,7 +133,7 @@ public:
     //- Particles whose a was capped since the last reset
     mutable label capped;
 
-    virtual word property() const { return "nearbed_uf"; }
+    virtual word property() const { return nearbed::exchange::kPropertyFluidVelocity; }
     virtual label width() const { return 3; }
     virtual void update(const coupledParticles&);
     virtual void evaluate(const coupledParticles&, const label, scalar*) const;
@@ -156,7 +157,7 @@ public:
         const particleInterpolation& interp
     );
 
-    virtual word property() const { return "nearbed_voidfraction"; }
+    virtual word property() const { return nearbed::exchange::kPropertyVoidFraction; }
     virtual label width() const { return 1; }
     virtual void update(const coupledParticles&);
     virtual void evaluate(const coupledParticles&, const label, scalar*) const;
@@ -195,7 +196,7 @@ public:
         const channelDrive& drive
     );
 
-    virtual word property() const { return "nearbed_fpg"; }
+    virtual word property() const { return nearbed::exchange::kPropertyPressureForce; }
     virtual label width() const { return 3; }
     virtual void update(const coupledParticles&);
     virtual void evaluate(const coupledParticles&, const label, scalar*) const;
