@@ -129,7 +129,9 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/voidFractionModels/voidFractionModel/voidFractionModel.C"
   "${_coupling}/voidFractionModels/centre/centreVoidFraction.C"
   "${_coupling}/voidFractionModels/divided/dividedVoidFraction.C"
-  "${_coupling}/particleInputs/particleInputs.C"
+  "${_coupling}/particleInputs/fluidVelocity.C"
+  "${_coupling}/particleInputs/particleVoidFraction.C"
+  "${_coupling}/particleInputs/pressureGradientForce.C"
   "${_coupling}/particleInputs/particleInterpolation.C"
   "${_coupling}/inputChecks/demScript.C"
   "${_coupling}/inputChecks/particleChecks.C"
@@ -145,7 +147,7 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/voidFractionModels/divided" "${_coupling}/particleInputs"
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
   "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
-  "${_coupling}/recordSegments"
+  "${_coupling}/recordSegments" "${_coupling}/fluidDrive"
   "${NEARBED_ROOT}/liggghts_src")
 
 nearbed_openfoam_app(nearbedFoam

@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "nearbedCoupling.H"
-#include "channelDrive.H"
 #include "entryChecks.H"
 #include "demScript.H"
 #include "particleChecks.H"
@@ -94,7 +93,7 @@ Foam::nearbedCoupling::nearbedCoupling
     volVectorField& Us,
     volVectorField& fExplicit,
     const surfaceScalarField& phi,
-    const channelDrive& drive,
+    const fluidDrive& drive,
     const scalar voidfractionMin
 )
 :
@@ -153,10 +152,9 @@ Foam::nearbedCoupling::nearbedCoupling
     writeAtTimes_(false),
     writeInterval_(0),
     locator_(mesh),
-    offsetU_(-1),
-    offsetEps_(-1),
-    offsetZbed_(-1),
     inputWidth_(0),
+    velocityInput_(nullptr),
+    voidFractionInput_(nullptr),
     bedElevation_(nullptr),
     weightedFrom_(0),
     demSteps_(0),
@@ -276,9 +274,9 @@ Foam::nearbedCoupling::nearbedCoupling
         double gd[3];
         if (dem_->gravity(gd)) g = vector(gd[0], gd[1], gd[2]);
     }
-    const vector f = drive.acceleration().value();
+    const vector f = drive.drivingAcceleration();
     const scalar magF = mag(f);
-    if (drive.drive() == channelDrive::driveType::flowRate)
+    if (drive.driveKind() == fluidDrive::kind::flowRate)
     {
         // f follows the flow rate, along flowDirection (0 at a first start)
         if (mag(g & drive.flowDirection()) > 1e-9*mag(g))
@@ -290,7 +288,7 @@ Foam::nearbedCoupling::nearbedCoupling
                 << "drive is for a level channel" << exit(FatalError);
         }
     }
-    else if (magF > 0 && drive.drive() == channelDrive::driveType::slope)
+    else if (magF > 0 && drive.driveKind() == fluidDrive::kind::slope)
     {
         const scalar along = g & (f/magF);
         if (mag(along - magF) > 1e-6*max(mag(g), magF))
@@ -670,7 +668,7 @@ void Foam::nearbedCoupling::startDem()
 void Foam::nearbedCoupling::selectInputs
 (
     const vector& gravity,
-    const channelDrive& drive
+    const fluidDrive& drive
 )
 {
     const word scheme(dict_.getOrDefault<word>("interpolation", "cellPoint"));
@@ -702,18 +700,20 @@ void Foam::nearbedCoupling::selectInputs
             << exit(FatalIOError);
     }
     selfCorrection_ = self == "stokeslet";
-    inputs_.append
-    (
+    velocityInput_ =
         new fluidVelocity
         (
             U_, interpolation_(), selfCorrection_, fix_.rhoFluid*fix_.nu
-        )
-    );
+        );
+    inputs_.append(velocityInput_);
     // What the fix's law does not read is not sent (its property keeps its
     // default, 1 for the void fraction), unless allInputs
     if (allInputs_ || fix_.usesVoidFraction)
     {
-        inputs_.append(new particleVoidFraction(voidfraction_, interpolation_()));
+        particleVoidFraction* eps =
+            new particleVoidFraction(voidfraction_, interpolation_());
+        inputs_.append(eps);
+        voidFractionInput_ = eps;
     }
     if (dict_.getOrDefault<Switch>("pressureGradientForce", true))
     {
@@ -759,10 +759,7 @@ void Foam::nearbedCoupling::selectInputs
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
         widths_[k] = inputs_[k].width();
-        const word name(inputs_[k].property());
-        if (name == "nearbed_uf") offsetU_ = inputWidth_;
-        else if (name == "nearbed_voidfraction") offsetEps_ = inputWidth_;
-        else if (name == "nearbed_zbed") offsetZbed_ = inputWidth_;
+        inputs_[k].setOffset(inputWidth_);
         inputWidth_ += widths_[k];
     }
 }
@@ -780,17 +777,17 @@ void Foam::nearbedCoupling::staticDrag(const scalarList& values)
         z[i] = particles_.position[i].z();
         for (int k = 0; k < 3; ++k)
         {
-            uf[3*i + k] = row[offsetU_ + k];
+            uf[3*i + k] = row[velocityInput_->offset() + k];
             v[3*i + k] = particles_.velocity[i][k];
         }
-        eps[i] = offsetEps_ >= 0 ? row[offsetEps_] : 1;
-        zbed[i] = offsetZbed_ >= 0 ? row[offsetZbed_] : 0;
+        eps[i] = voidFractionInput_ ? row[voidFractionInput_->offset()] : 1;
+        zbed[i] = bedElevation_ ? row[bedElevation_->offset()] : 0;
     }
     dem_->dragOf
     (
         n, d.data(), z.data(), uf.data(), v.data(),
-        offsetEps_ >= 0 ? eps.data() : nullptr,
-        offsetZbed_ >= 0 ? zbed.data() : nullptr,
+        voidFractionInput_ ? eps.data() : nullptr,
+        bedElevation_ ? zbed.data() : nullptr,
         F.data(), c.data()
     );
     std::string bad;
@@ -1160,9 +1157,9 @@ void Foam::nearbedCoupling::printChecks()
 
     const bool explicitSource = source_->name() == "explicit";
 
-    label capped = static_cast<const fluidVelocity&>(inputs_[0]).capped;
+    label capped = velocityInput_->capped;
     reduce(capped, sumOp<label>());
-    static_cast<const fluidVelocity&>(inputs_[0]).capped = 0;
+    velocityInput_->capped = 0;
 
     Info<< "Coupling checks over " << stepsSincePrint_ << " steps to t = "
         << runTime_.timeName() << nl

@@ -46,14 +46,16 @@ SourceFiles
 #include "particleExchange.H"
 #include "coupledParticles.H"
 #include "voidFractionModel.H"
-#include "particleInput.H"
+#include "fluidVelocity.H"
+#include "particleVoidFraction.H"
+#include "pressureGradientForce.H"
 #include "bedElevationModel.H"
 #include "momentumSourceModel.H"
 
 namespace Foam
 {
 
-class channelDrive;
+class fluidDrive;
 
 class nearbedCoupling
 {
@@ -122,11 +124,14 @@ class nearbedCoupling
         labelList handles_;
         labelList widths_;
 
-        //- Offsets of U, voidfraction and the bed elevation in a particle's
-        //  row of input values (-1: not sent), and the row's width
-        label offsetU_, offsetEps_, offsetZbed_, inputWidth_;
+        //- The width of a particle's row of input values (each input
+        //  knows its offset in it)
+        label inputWidth_;
 
-        //- The bed elevation model, if it is an input
+        //- The inputs the static particles' drag reads: the fluid velocity,
+        //  the void fraction and the bed elevation, if they are inputs
+        fluidVelocity* velocityInput_;
+        const particleVoidFraction* voidFractionInput_;
         const bedElevationModel* bedElevation_;
 
         //- Particles before this one keep their interpolation weights
@@ -199,7 +204,7 @@ class nearbedCoupling
         void startDem();
 
         //- The quantities the fix reads, and their LIGGGHTS handles
-        void selectInputs(const vector& gravity, const channelDrive& drive);
+        void selectInputs(const vector& gravity, const fluidDrive& drive);
 
         //- Parts of every particle into the cell sums (remote parts sent)
         void deposit();
@@ -254,7 +259,7 @@ public:
         volVectorField& Us,
         volVectorField& fExplicit,
         const surfaceScalarField& phi,
-        const channelDrive& drive,
+        const fluidDrive& drive,
         const scalar voidfractionMin
     );
 

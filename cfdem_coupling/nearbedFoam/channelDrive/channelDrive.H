@@ -104,6 +104,7 @@ SourceFiles
 #include "tmp.H"
 #include "volFieldsFwd.H"
 #include "fvMatricesFwd.H"
+#include "fluidDrive.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -119,7 +120,8 @@ class OFstream;
 
 class channelDrive
 :
-    public IOdictionary
+    public IOdictionary,
+    public fluidDrive
 {
 public:
 
@@ -291,6 +293,21 @@ public:
         {
             return flowDirection_;
         }
+
+        // What the coupling reads (fluidDrive)
+
+            kind driveKind() const
+            {
+                return
+                    drive_ == driveType::slope ? kind::slope
+                  : drive_ == driveType::flowRate ? kind::flowRate
+                  : kind::pressureGradient;
+            }
+
+            vector drivingAcceleration() const
+            {
+                return acceleration_.value();
+            }
 
         //- Depth H of the Reynolds number estimate [m], 0 without walls
         scalar depth() const

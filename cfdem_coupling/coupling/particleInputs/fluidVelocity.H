@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+  nearbed: CFD-DEM bedload in laminar channels
+
+Class
+    Foam::fluidVelocity
+
+Description
+    Quantity nearbed_uf of particleInput.H: the fluid velocity at the centre.
+
+SourceFiles
+    fluidVelocity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluidVelocity_H
+#define fluidVelocity_H
+
+#include "particleInput.H"
+
+namespace Foam
+{
+
+//- U at the particle centre, optionally without the particle's own
+//  disturbance.
+//
+//  The particle's drag acts on the fluid of its cells, so the velocity
+//  interpolated at its centre contains the particle's own wake: a settling
+//  particle drags the fluid it is interpolated from along and falls too fast
+//  (by 20 % with cells of 3 D, 60 % with 1.5 D). The drag laws need the
+//  undisturbed velocity. With selfInducedVelocity stokeslet the disturbance is
+//  estimated as the steady Stokes flow of the force the fluid receives from
+//  the particle, -F, spread as a Gaussian of standard deviation sigma, at the
+//  Gaussian's centre:
+//      u_self = -F sqrt(2/pi)/(6 pi mu sigma) = -c F
+//  (the regularised Stokeslet of Cortez 2001 with a Gaussian blob, as used
+//  for this correction by Balachandar, Liu & Lakhote 2019, J. Comput. Phys.
+//  376, 160, and Chandran, Evrard & van Wachem 2025, arXiv:2503.03467), with
+//      sigma^2 = h^2/12 + h^2/6 + R^2/5
+//  the variances per axis of the cell (h = V_cell^(1/3)) over which the
+//  force is spread, of the linear interpolation that samples the velocity
+//  (a hat of half-width h), and of the sphere's volume. With the particle's
+//  drag F = b (u - v) at its drag coefficient b = 3 pi mu D A, the
+//  undisturbed u solves u = U + c b (u - v):
+//      u = (U - a v)/(1 - a),  a = c b
+//  (the drag of the coming interval, not the lagged one of the last, which
+//  oscillates at a of order 1). a is kept at most aMax = 0.5 (the velocity
+//  sent at most twice the relative velocity interpolated: on finer cells, and
+//  in a bed, a Stokeslet of the cell is no estimate of the disturbance).
+//  No fitted constant; steady Stokes flow of an isolated particle, no wall
+//  images (the correction is too large beside a no-slip wall, where the wall
+//  takes up part of the disturbance). Off by default: in a bed the grains'
+//  disturbances are collective (selfInducedVelocity in docs/coupling.md).
+class fluidVelocity
+:
+    public particleInput
+{
+    const volVectorField& U_;
+    const particleInterpolation& interp_;
+    vectorField pointU_;
+
+    //- Subtract the self-induced velocity
+    const bool selfCorrection_;
+
+    //- Dynamic viscosity rho_f nu [Pa s]
+    const scalar mu_;
+
+public:
+
+    fluidVelocity
+    (
+        const volVectorField& U,
+        const particleInterpolation& interp,
+        const bool selfCorrection,
+        const scalar mu
+    );
+
+    //- a = c b of particle i (the share of the relative velocity its own
+    //  disturbance takes), not capped
+    scalar selfShare(const coupledParticles& particles, const label i) const;
+
+    //- Largest accepted a
+    static constexpr scalar aMax = 0.5;
+
+    //- Particles whose a was capped since the last reset
+    mutable label capped;
+
+    virtual word property() const { return nearbed::exchange::kPropertyFluidVelocity; }
+    virtual label width() const { return 3; }
+    virtual void update(const coupledParticles&);
+    virtual void evaluate(const coupledParticles&, const label, scalar*) const;
+};
+
+
+} // End namespace Foam
+
+#endif
