@@ -43,17 +43,6 @@ using nearbed::exchange::kParticleCourantLimit;
 using nearbed::exchange::kFluidCourantLimit;
 using nearbed::exchange::kCellParticleVolumeLimit;
 
-// Conservation of the particle volume in the field is exact up to round-off;
-// beyond this relative error it is a failure
-const Foam::scalar kVolumeTolerance = 1e-9;
-
-// Iterations of the spreading of solid volume above 1 - voidfractionMin
-const Foam::label kSpreadIterations = 200;
-
-// Record of a particle part sent to another rank:
-// point[3], volume, drag[3], drag coefficient, volume x velocity[3]
-const int kPartWidth = 11;
-
 // Numbers in messages: six digits, whatever the streams' precision
 std::string g6(const Foam::scalar v)
 {
@@ -159,10 +148,6 @@ Foam::nearbedCoupling::nearbedCoupling
     weightedFrom_(0),
     demSteps_(0),
     dMax_(0),
-    solidVolume_(mesh.nCells(), Zero),
-    drag_(mesh.nCells(), Zero),
-    dragCoeff_(mesh.nCells(), Zero),
-    solidMomentum_(mesh.nCells(), Zero),
     stepsSincePrint_(0),
     maxVolumeError_(0),
     clampedCells_(0),
@@ -335,6 +320,14 @@ Foam::nearbedCoupling::nearbedCoupling
     staticCached_ = statics == "cached";
 
     voidFraction_ = voidFractionModel::New(dict_, locator_, exchange_());
+    solid_.reset
+    (
+        new solidVolume
+        (
+            mesh_, locator_, voidFraction_(), exchange_(), voidfractionMin_,
+            smoothingLength_, ddtVoidfraction_
+        )
+    );
     selectInputs(g, drive);
     source_ = momentumSourceModel::New(dict_, Ksl_, Us_, fExplicit_, fix_.rhoFluid);
 
@@ -398,10 +391,7 @@ Foam::nearbedCoupling::nearbedCoupling
     }
     forAll(particles_.radius, i) dMax_ = max(dMax_, 2*particles_.radius[i]);
     reduce(dMax_, maxOp<scalar>());
-    deposit();
-    limitSolidFraction();
-    smooth();
-    setVoidFraction();
+    depositParticles();
     voidfraction_.oldTime() == voidfraction_;
 
     // Cell-to-particle volume ratio, once: the mesh and the particles' sizes
@@ -812,303 +802,15 @@ void Foam::nearbedCoupling::staticDrag(const scalarList& values)
 }
 
 
-void Foam::nearbedCoupling::deposit()
+void Foam::nearbedCoupling::depositParticles()
 {
-    solidVolume_ = Zero;
-    drag_ = Zero;
-    dragCoeff_ = Zero;
-    solidMomentum_ = Zero;
-
-    nearbed::sparseExchange::buffers send;
-    voidFractionModel::parts moving;
-    // the static particles' parts, split once
-    const label nStatic = exchange_->nStatic();
-    if (staticParts_.size() != nStatic)
-    {
-        staticParts_.setSize(nStatic);
-        for (label i = 0; i < nStatic; ++i)
-        {
-            voidFraction_->split(particles_, i, staticParts_[i]);
-        }
-    }
-    forAll(particles_.tag, i)
-    {
-        if (i >= nStatic) voidFraction_->split(particles_, i, moving);
-        const voidFractionModel::parts& parts =
-            i < nStatic ? staticParts_[i] : moving;
-        const scalar V = particles_.volume(i);
-        const vector& F = particles_.drag[i];
-        const scalar b = particles_.dragCoeff[i];
-        const vector m = V*particles_.velocity[i];
-        forAll(parts.cell, k)
-        {
-            const label c = parts.cell[k];
-            const scalar w = parts.weight[k];
-            solidVolume_[c] += w*V;
-            drag_[c] += w*F;
-            dragCoeff_[c] += w*b;
-            solidMomentum_[c] += w*m;
-        }
-        forAll(parts.rank, k)
-        {
-            const scalar w = parts.remoteWeight[k];
-            const point& at = parts.at[k];
-            const double rec[kPartWidth] =
-            {
-                at.x(), at.y(), at.z(), w*V, w*F.x(), w*F.y(), w*F.z(), w*b,
-                w*m.x(), w*m.y(), w*m.z()
-            };
-            std::vector<double>& buf = send[parts.rank[k]];
-            buf.insert(buf.end(), rec, rec + kPartWidth);
-        }
-    }
-
-    const nearbed::sparseExchange::buffers recv = exchange_->exchange(send);
-    for (const auto& from : recv)
-    {
-        const std::vector<double>& b = from.second;
-        for (size_t k = 0; k + kPartWidth <= b.size(); k += kPartWidth)
-        {
-            const double* rec = &b[k];
-            const label c = locator_.findCell(point(rec[0], rec[1], rec[2]), -1);
-            if (c < 0)
-            {
-                FatalErrorInFunction
-                    << "A part of a particle at " << point(rec[0], rec[1], rec[2])
-                    << " is in this processor's box but in none of its cells"
-                    << abort(FatalError);
-            }
-            solidVolume_[c] += rec[3];
-            drag_[c] += vector(rec[4], rec[5], rec[6]);
-            dragCoeff_[c] += rec[7];
-            solidMomentum_[c] += vector(rec[8], rec[9], rec[10]);
-        }
-    }
-}
-
-
-void Foam::nearbedCoupling::limitSolidFraction()
-{
-    const scalarField& V = mesh_.V();
-    const scalar keep = 1 - voidfractionMin_;
-
-    // Nothing to spread in most steps: one pass and a reduction
-    label over = 0;
-    forAll(V, c)
-    {
-        if (solidVolume_[c] > keep*V[c]) ++over;
-    }
-    reduce(over, sumOp<label>());
-    stepClamped_ = over;
-    clampedCells_ += over;
-    clampedCellsTotal_ += over;
-    if (!over) return;
-
-    const scalarField cap(keep*V);
-    volScalarField room
-    (
-        IOobject("nearbed:room", runTime_.timeName(), mesh_),
-        mesh_, dimensionedScalar(dimVolume, Zero), "zeroGradient"
-    );
-    volScalarField share
-    (
-        IOobject("nearbed:share", runTime_.timeName(), mesh_),
-        mesh_, dimensionedScalar(dimless, Zero), "zeroGradient"
-    );
-
-    for (label iter = 0; iter < kSpreadIterations; ++iter)
-    {
-        over = 0;
-        forAll(V, c)
-        {
-            if (solidVolume_[c] > cap[c]) ++over;
-            room[c] = max(scalar(0), cap[c] - solidVolume_[c]);
-        }
-        reduce(over, sumOp<label>());
-        if (!over) break;
-
-        room.correctBoundaryConditions();
-
-        // Rooms of the face neighbours, then each over-full cell's share
-        scalarField nbrRoom(V.size(), Zero);
-        const labelUList& own = mesh_.owner();
-        const labelUList& nei = mesh_.neighbour();
-        forAll(own, f)
-        {
-            nbrRoom[own[f]] += room[nei[f]];
-            nbrRoom[nei[f]] += room[own[f]];
-        }
-        forAll(room.boundaryField(), patchi)
-        {
-            const fvPatchScalarField& rp = room.boundaryField()[patchi];
-            if (!rp.coupled()) continue;
-            const scalarField rn(rp.patchNeighbourField());
-            const labelUList& fc = rp.patch().faceCells();
-            forAll(fc, k) nbrRoom[fc[k]] += rn[k];
-        }
-        forAll(V, c)
-        {
-            const scalar excess = solidVolume_[c] - cap[c];
-            share[c] = (excess > 0 && nbrRoom[c] > 0) ? min(scalar(1), excess/nbrRoom[c]) : 0;
-        }
-        share.correctBoundaryConditions();
-
-        // Face transfers share_from room_to, the same numbers on both sides
-        scalarField delta(V.size(), Zero);
-        forAll(own, f)
-        {
-            const scalar t = share[own[f]]*room[nei[f]] - share[nei[f]]*room[own[f]];
-            delta[own[f]] -= t;
-            delta[nei[f]] += t;
-        }
-        forAll(share.boundaryField(), patchi)
-        {
-            const fvPatchScalarField& sp = share.boundaryField()[patchi];
-            if (!sp.coupled()) continue;
-            const scalarField sn(sp.patchNeighbourField());
-            const scalarField rn(room.boundaryField()[patchi].patchNeighbourField());
-            const labelUList& fc = sp.patch().faceCells();
-            forAll(fc, k)
-            {
-                delta[fc[k]] += sn[k]*room[fc[k]] - share[fc[k]]*rn[k];
-            }
-        }
-        solidVolume_ += delta;
-
-        if (iter == kSpreadIterations - 1)
-        {
-            FatalErrorInFunction
-                << over << " cells still have a solid fraction above 1 - "
-                << "voidfractionMin = " << 1 - voidfractionMin_ << " after "
-                << kSpreadIterations << " spreading iterations: the particles "
-                << "overlap more than the cells around them can hold"
-                << exit(FatalError);
-        }
-    }
-}
-
-
-void Foam::nearbedCoupling::smooth()
-{
-    if (smoothingLength_ <= 0) return;
-
-    const scalarField& V = mesh_.V();
-    const scalar L = smoothingLength_*dMax_;
-
-    // Explicit diffusion of the densities for a time T with D T = L^2/2 (a
-    // Gaussian of standard deviation L), no flux through walls; sub-steps
-    // keep every cell's diagonal positive
-    const surfaceScalarField coeff(mesh_.magSf()*mesh_.deltaCoeffs());
-    scalarField sumCoeff(V.size(), Zero);
-    forAll(mesh_.owner(), f)
-    {
-        sumCoeff[mesh_.owner()[f]] += coeff[f];
-        sumCoeff[mesh_.neighbour()[f]] += coeff[f];
-    }
-    forAll(coeff.boundaryField(), patchi)
-    {
-        if (!mesh_.boundary()[patchi].coupled()) continue;
-        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
-        forAll(fc, k) sumCoeff[fc[k]] += coeff.boundaryField()[patchi][k];
-    }
-    scalar dtLimit = GREAT;
-    forAll(V, c)
-    {
-        if (sumCoeff[c] > 0) dtLimit = min(dtLimit, 0.5*V[c]/sumCoeff[c]);
-    }
-    reduce(dtLimit, minOp<scalar>());
-    const scalar DT = 0.5*L*L;
-    const label nSub = max(label(1), label(std::ceil(DT/dtLimit)));
-
-    scalar before = sum(solidVolume_);
-    reduce(before, sumOp<scalar>());
-
-    diffuse(solidVolume_, coeff, DT/nSub, nSub);
-    diffuse(dragCoeff_, coeff, DT/nSub, nSub);
-    diffuse(drag_, coeff, DT/nSub, nSub);
-    diffuse(solidMomentum_, coeff, DT/nSub, nSub);
-
-    scalar after = sum(solidVolume_);
-    reduce(after, sumOp<scalar>());
-    if (stepsSincePrint_ == 0)
-    {
-        Info<< "    smoothing: " << nSub << " diffusion sub-steps over "
-            << L << " m, solid volume " << before << " m^3 before, " << after
-            << " m^3 after" << endl;
-    }
-}
-
-
-template<class Type>
-void Foam::nearbedCoupling::diffuse
-(
-    Field<Type>& total,
-    const surfaceScalarField& coeff,
-    const scalar DdT,
-    const label nSub
-) const
-{
-    const scalarField& V = mesh_.V();
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-    GeometricField<Type, fvPatchField, volMesh> q
-    (
-        IOobject("nearbed:smooth", runTime_.timeName(), mesh_),
-        mesh_, dimensioned<Type>(dimless, Zero), "zeroGradient"
-    );
-    for (label s = 0; s < nSub; ++s)
-    {
-        q.primitiveFieldRef() = total/V;
-        q.correctBoundaryConditions();
-        // Face fluxes: the same number added on one side, taken on the other
-        forAll(own, f)
-        {
-            const Type flux = DdT*coeff[f]*(q[nei[f]] - q[own[f]]);
-            total[own[f]] += flux;
-            total[nei[f]] -= flux;
-        }
-        forAll(q.boundaryField(), patchi)
-        {
-            const fvPatchField<Type>& qp = q.boundaryField()[patchi];
-            if (!qp.coupled()) continue;
-            const Field<Type> qn(qp.patchNeighbourField());
-            const labelUList& fc = qp.patch().faceCells();
-            const scalarField& cp = coeff.boundaryField()[patchi];
-            forAll(fc, k)
-            {
-                total[fc[k]] += DdT*cp[k]*(qn[k] - q[fc[k]]);
-            }
-        }
-    }
-}
-
-
-void Foam::nearbedCoupling::setVoidFraction()
-{
-    const scalarField& V = mesh_.V();
-    voidfraction_.primitiveFieldRef() = 1 - solidVolume_/V;
-    voidfraction_.correctBoundaryConditions();
-    if (!ddtVoidfraction_)
-    {
-        voidfraction_.oldTime() == voidfraction_;
-    }
-
-    scalar inField = sum(solidVolume_);
-    scalar ofParticles = 0;
-    forAll(particles_.radius, i) ofParticles += particles_.volume(i);
-    reduce(inField, sumOp<scalar>());
-    reduce(ofParticles, sumOp<scalar>());
-    const scalar err =
-        ofParticles > 0 ? mag(inField - ofParticles)/ofParticles : mag(inField);
-    maxVolumeError_ = max(maxVolumeError_, err);
-    stepVolumeError_ = err;
-    if (err > kVolumeTolerance)
-    {
-        FatalErrorInFunction
-            << "The solid volume in the cells, " << inField << " m^3, is not "
-            << "the particles' volume " << ofParticles << " m^3 (relative "
-            << "difference " << err << ")" << exit(FatalError);
-    }
+    solid_->deposit(particles_);
+    stepClamped_ = solid_->limitSolidFraction();
+    clampedCells_ += stepClamped_;
+    clampedCellsTotal_ += stepClamped_;
+    solid_->smooth(dMax_, stepsSincePrint_ == 0);
+    stepVolumeError_ = solid_->setVoidFraction(voidfraction_, particles_);
+    maxVolumeError_ = max(maxVolumeError_, stepVolumeError_);
 }
 
 
@@ -1317,11 +1019,12 @@ void Foam::nearbedCoupling::evolve()
     exchange_->gather(particles_);
     const scalar t3 = clock_.elapsedTime();
 
-    deposit();
-    limitSolidFraction();
-    smooth();
-    setVoidFraction();
-    source_->set(drag_, dragCoeff_, solidVolume_, solidMomentum_, U_, dt);
+    depositParticles();
+    source_->set
+    (
+        solid_->drag(), solid_->dragCoeff(), solid_->volume(), solid_->momentum(),
+        U_, dt
+    );
     const scalar t4 = clock_.elapsedTime();
 
     stepToParticles_ = t1 - t0;
@@ -1357,7 +1060,7 @@ void Foam::nearbedCoupling::evolve()
         fluidRelax = max
         (
             fluidRelax,
-            dt*dragCoeff_[c]/(fix_.rhoFluid*voidfraction_[c]*V[c])
+            dt*solid_->dragCoeff()[c]/(fix_.rhoFluid*voidfraction_[c]*V[c])
         );
     }
     reduce(fluidRelax, maxOp<scalar>());

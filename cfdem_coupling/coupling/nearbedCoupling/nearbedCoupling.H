@@ -46,6 +46,7 @@ SourceFiles
 #include "particleExchange.H"
 #include "coupledParticles.H"
 #include "voidFractionModel.H"
+#include "solidVolume.H"
 #include "fluidVelocity.H"
 #include "particleVoidFraction.H"
 #include "pressureGradientForce.H"
@@ -119,6 +120,9 @@ class nearbedCoupling
         nearbed::liggghtsLink::fixInfo fix_;
 
         autoPtr<voidFractionModel> voidFraction_;
+
+        //- The particles in the cells: cell sums and the void fraction
+        autoPtr<solidVolume> solid_;
         autoPtr<particleInterpolation> interpolation_;
         PtrList<particleInput> inputs_;
         labelList handles_;
@@ -147,15 +151,6 @@ class nearbedCoupling
         //- Largest particle diameter
         scalar dMax_;
 
-        // Cell sums of the particles' parts
-        scalarField solidVolume_;
-        vectorField drag_;
-        scalarField dragCoeff_;
-        vectorField solidMomentum_;
-
-        //- The parts of the static particles (the first nStatic of
-        //  particles_), split once
-        List<voidFractionModel::parts> staticParts_;
 
         // Diagnostics since the last print
         label stepsSincePrint_;
@@ -206,8 +201,10 @@ class nearbedCoupling
         //- The quantities the fix reads, and their LIGGGHTS handles
         void selectInputs(const vector& gravity, const fluidDrive& drive);
 
-        //- Parts of every particle into the cell sums (remote parts sent)
-        void deposit();
+        //- The particles into the cells (solidVolume: deposit, the
+        //  solid-fraction limit, smoothing), the void fraction and the
+        //  volume balance, with this step's diagnostics
+        void depositParticles();
 
         //- The drag of the static particles from this step's inputs (the
         //  drag fix's law, as if the DEM had evaluated it)
@@ -216,25 +213,6 @@ class nearbedCoupling
         //- couplingInterval adaptive: the next fluid step from this step's
         //  relaxation and Courant numbers
         void adaptDeltaT(const scalar fluidCourant);
-
-        //- Move solid volume above 1 - voidfractionMin to neighbours
-        void limitSolidFraction();
-
-        //- Conservative diffusion of the cell sums over smoothingLength_
-        void smooth();
-
-        //- nSub explicit diffusion steps of the density total/V, D dt = DdT
-        template<class Type>
-        void diffuse
-        (
-            Field<Type>& total,
-            const surfaceScalarField& coeff,
-            const scalar DdT,
-            const label nSub
-        ) const;
-
-        //- voidfraction from solidVolume_, and the volume balance
-        void setVoidFraction();
 
         //- Fluid-to-particle quantities for every particle, to the DEM
         void toParticles();

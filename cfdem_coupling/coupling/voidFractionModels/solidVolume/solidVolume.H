@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+  nearbed: CFD-DEM bedload in laminar channels
+
+Class
+    Foam::solidVolume
+
+Description
+    The particles in the cells: the sums over each cell of the parts of the
+    particles that the void-fraction model gives it (solid volume, drag,
+    drag coefficient, volume times velocity), the parts on other ranks sent
+    to them; solid above 1 - voidfractionMin moved to the face neighbours,
+    conservatively; the optional smoothing over smoothingLength (a
+    conservative diffusion, no flux through walls); and the void fraction
+    from the solid volume, with the check that the cells hold the particles'
+    volume.
+
+SourceFiles
+    solidVolume.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidVolume_H
+#define solidVolume_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "coupledParticles.H"
+#include "particleLocator.H"
+#include "particleExchange.H"
+#include "voidFractionModel.H"
+
+namespace Foam
+{
+
+class solidVolume
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+        const particleLocator& locator_;
+        const voidFractionModel& model_;
+        particleExchange& exchange_;
+        const scalar voidfractionMin_;
+
+        //- Smoothing length [largest particle diameters], 0 for none
+        const scalar smoothingLength_;
+
+        //- Keep d(voidfraction)/dt in the equations
+        const bool ddtVoidfraction_;
+
+        // Cell sums of the particles' parts
+        scalarField volume_;
+        vectorField drag_;
+        scalarField dragCoeff_;
+        vectorField momentum_;
+
+        //- The parts of the static particles (the first nStatic of the
+        //  particles), split once
+        List<voidFractionModel::parts> staticParts_;
+
+
+    // Private Member Functions
+
+        //- nSub explicit diffusion steps of the density total/V, D dt = DdT
+        template<class Type>
+        void diffuse
+        (
+            Field<Type>& total,
+            const surfaceScalarField& coeff,
+            const scalar DdT,
+            const label nSub
+        ) const;
+
+
+public:
+
+    solidVolume
+    (
+        const fvMesh& mesh,
+        const particleLocator& locator,
+        const voidFractionModel& model,
+        particleExchange& exchange,
+        const scalar voidfractionMin,
+        const scalar smoothingLength,
+        const bool ddtVoidfraction
+    );
+
+
+    // Member Functions
+
+        //- The parts of every particle into the cell sums (remote parts
+        //  sent)
+        void deposit(const coupledParticles& particles);
+
+        //- Move solid volume above 1 - voidfractionMin to neighbours; the
+        //  number of cells that were above it
+        label limitSolidFraction();
+
+        //- Conservative diffusion of the cell sums over smoothingLength
+        //  (dMax: the largest particle diameter); report prints the
+        //  sub-steps and the volumes
+        void smooth(const scalar dMax, const bool report);
+
+        //- voidfraction from the solid volume; the relative difference of
+        //  the cells' solid volume and the particles' (a failure beyond
+        //  round-off)
+        scalar setVoidFraction
+        (
+            volScalarField& voidfraction,
+            const coupledParticles& particles
+        ) const;
+
+        const scalarField& volume() const { return volume_; }
+        const vectorField& drag() const { return drag_; }
+        const scalarField& dragCoeff() const { return dragCoeff_; }
+        const vectorField& momentum() const { return momentum_; }
+};
+
+} // End namespace Foam
+
+#endif
