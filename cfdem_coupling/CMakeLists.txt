@@ -140,6 +140,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/bedElevationModels/voidFractionCrossing.C"
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"
   "${_coupling}/recordSegments/recordSegments.C"
+  "${_coupling}/couplingDiagnostics/couplingDiagnostics.C"
   "${_coupling}/nearbedCoupling/nearbedCoupling.C")
 set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/inputChecks"
@@ -149,7 +150,7 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/particleInputs"
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
   "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
-  "${_coupling}/recordSegments" "${_coupling}/fluidDrive"
+  "${_coupling}/recordSegments" "${_coupling}/fluidDrive" "${_coupling}/couplingDiagnostics"
   "${NEARBED_ROOT}/liggghts_src")
 
 nearbed_openfoam_app(nearbedFoam

@@ -148,24 +148,7 @@ Foam::nearbedCoupling::nearbedCoupling
     weightedFrom_(0),
     demSteps_(0),
     dMax_(0),
-    stepsSincePrint_(0),
-    maxVolumeError_(0),
-    clampedCells_(0),
-    clampedCellsTotal_(0),
-    maxRelaxation_(0),
-    maxFluidRelaxation_(0),
-    maxParticleCourant_(0),
-    maxFluidCourant_(0),
-    bytes_(0),
-    tDem_(0), tToParticles_(0), tGather_(0), tDeposit_(0), tFluid_(0),
-    tFluidStart_(0),
-    tFluidStep_(0),
-    stepToParticles_(0), stepDem_(0), stepGather_(0), stepDeposit_(0),
-    stepVolumeError_(0), stepRelaxation_(0), stepFluidRelaxation_(0),
-    stepParticleCourant_(0),
-    stepClamped_(0),
-    wallStart_(0),
-    simStart_(mesh.time().value())
+    diag_(mesh.time())
 {
     for (const entry& e : dict_)
     {
@@ -411,34 +394,7 @@ Foam::nearbedCoupling::nearbedCoupling
         }
         Info<< nl << endl;
     }
-    if (Pstream::master())
-    {
-        const fileName base(runTime_.globalPath()/"postProcessing"/"coupling");
-        if (runTime_.value() > 0)
-        {
-            resumeRecordSegments
-            (
-                base, "coupling.dat", runTime_.value(), 0.5*runTime_.deltaTValue()
-            );
-        }
-        const fileName dir(base/runTime_.timeName());
-        mkDir(dir);
-        record_.reset(new OFstream(dir/"coupling.dat"));
-        record_() << "# nearbedFoam coupling, one line per coupling step" << nl
-            << "# time particles impulse_x impulse_y impulse_z fluid_x fluid_y "
-            << "fluid_z open_x open_y open_z volume_error clamped_cells "
-            << "relaxation particle_Co fluid_Co t_fluid t_dem t_to_particles "
-            << "t_gather t_deposit t_exchange bytes_min bytes_max "
-            << "particles_min particles_max fluid_relaxation" << nl
-            << "# impulse: the particles' drag impulse since the start [N s]; "
-            << "fluid: the source the fluid received [N s]; open: the last "
-            << "step's open part [N s]; times [s] of this step on the master, "
-            << "t_exchange the longest over the ranks (within t_to_particles, "
-            << "t_gather, t_deposit); bytes sent and particles held, smallest "
-            << "and largest over the ranks" << endl;
-        record_().precision(17);
-    }
-    wallStart_ = clock_.elapsedTime();
+    diag_.start();
 }
 
 
@@ -805,12 +761,9 @@ void Foam::nearbedCoupling::staticDrag(const scalarList& values)
 void Foam::nearbedCoupling::depositParticles()
 {
     solid_->deposit(particles_);
-    stepClamped_ = solid_->limitSolidFraction();
-    clampedCells_ += stepClamped_;
-    clampedCellsTotal_ += stepClamped_;
-    solid_->smooth(dMax_, stepsSincePrint_ == 0);
-    stepVolumeError_ = solid_->setVoidFraction(voidfraction_, particles_);
-    maxVolumeError_ = max(maxVolumeError_, stepVolumeError_);
+    diag_.clamped(solid_->limitSolidFraction());
+    solid_->smooth(dMax_, diag_.steps() == 0);
+    diag_.volumeError(solid_->setVoidFraction(voidfraction_, particles_));
 }
 
 
@@ -841,103 +794,17 @@ void Foam::nearbedCoupling::toParticles()
 
 void Foam::nearbedCoupling::printChecks()
 {
-    label n = particles_.size();
-    reduce(n, sumOp<label>());
-    long long bytes = bytes_, bytesMax = bytes_;
-    MPI_Allreduce(&bytes_, &bytesMax, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
-    const scalar steps = max(stepsSincePrint_, label(1));
-
-    const vector& target = source_->target();
-    const vector& applied = source_->applied();
-    const vector& open = source_->open();
-    const scalar scale = max(mag(target), VSMALL);
-
-    auto limit = [](const scalar v, const scalar lim, const bool above)
-    {
-        return (above ? v > lim : v < lim) ? "  (beyond the limit)" : "";
-    };
-
-    const bool explicitSource = source_->name() == "explicit";
-
-    label capped = velocityInput_->capped;
-    reduce(capped, sumOp<label>());
+    couplingDiagnostics::checkState state;
+    state.particles = returnReduce(particles_.size(), sumOp<label>());
+    state.target = source_->target();
+    state.applied = source_->applied();
+    state.open = source_->open();
+    state.explicitSource = source_->name() == "explicit";
+    state.selfCorrection = selfCorrection_;
+    state.capped = returnReduce(velocityInput_->capped, sumOp<label>());
+    state.aMax = fluidVelocity::aMax;
     velocityInput_->capped = 0;
-
-    Info<< "Coupling checks over " << stepsSincePrint_ << " steps to t = "
-        << runTime_.timeName() << nl
-        << "    particles located             " << n << nl
-        << "    relaxation number dt_f/tau_p  " << maxRelaxation_
-        << "  (max; tau_p = m/(3 pi mu D A), limit " << kRelaxationLimit << ")"
-        << limit(maxRelaxation_, kRelaxationLimit, true) << nl
-        << "    fluid relaxation number       " << maxFluidRelaxation_
-        << "  (max; dt_f sum(3 pi mu D A)/(rho_f eps V)"
-        << (explicitSource ? ", limit " + g6(kFluidRelaxationLimit) + ")"
-            : ", implicit in the source)").c_str()
-        << (explicitSource
-            ? limit(maxFluidRelaxation_, kFluidRelaxationLimit, true) : "") << nl
-        << "    particle Courant              " << maxParticleCourant_
-        << "  (max, limit " << kParticleCourantLimit << ")"
-        << limit(maxParticleCourant_, kParticleCourantLimit, true) << nl
-        << "    fluid Courant                 " << maxFluidCourant_
-        << "  (max, limit " << kFluidCourantLimit << ")"
-        << limit(maxFluidCourant_, kFluidCourantLimit, true) << nl
-        << "    volume balance                " << maxVolumeError_
-        << "  (max relative difference, field against particles)" << nl
-        << "    momentum balance              fluid " << applied
-        << " N s, particles " << -target << " N s, open " << open
-        << ": closes to " << mag(applied - target - open)/scale << nl
-        << "    cells clamped                 " << clampedCells_
-        << "  (solid fraction above 1 - voidfractionMin, spread; "
-        << clampedCellsTotal_ << " in all)" << nl
-        << (selfCorrection_
-            ? "    self-induced share capped     " + std::to_string(capped)
-            + "  (particle-steps with a > " + g6(fluidVelocity::aMax) + ")\n"
-            : std::string()).c_str()
-        << "    bytes sent per step           " << scalar(bytes)/steps
-        << " (this rank), " << scalar(bytesMax)/steps << " (max rank)" << nl
-        << "    time per step [ms]            fluid " << 1e3*tFluid_/steps
-        << ", DEM " << 1e3*tDem_/steps << ", to particles "
-        << 1e3*tToParticles_/steps << ", gather " << 1e3*tGather_/steps
-        << ", deposit " << 1e3*tDeposit_/steps << nl << endl;
-
-    if (maxRelaxation_ > kRelaxationLimit)
-    {
-        WarningInFunction
-            << "relaxation number " << maxRelaxation_ << " > "
-            << kRelaxationLimit << ": particles relax within one fluid step "
-            << "to a fluid velocity frozen over it, and beyond this limit "
-            << "the coupled relaxation oscillated in the stability map "
-            << "(docs/benchmarks.md)" << endl;
-    }
-    if (explicitSource && maxFluidRelaxation_ > kFluidRelaxationLimit)
-    {
-        WarningInFunction
-            << "fluid relaxation number " << maxFluidRelaxation_ << " > "
-            << kFluidRelaxationLimit << ": with momentumSource explicit the "
-            << "fluid's relaxation towards its particles overshoots within a "
-            << "fluid step (momentumSource semiImplicit takes it implicitly)"
-            << endl;
-    }
-    if (maxParticleCourant_ > kParticleCourantLimit)
-    {
-        WarningInFunction
-            << "particle Courant number " << maxParticleCourant_ << " > "
-            << kParticleCourantLimit << ": particles cross more than half a "
-            << "cell per fluid step" << endl;
-    }
-    if (maxFluidCourant_ > kFluidCourantLimit)
-    {
-        WarningInFunction
-            << "fluid Courant number " << maxFluidCourant_ << " > "
-            << kFluidCourantLimit << endl;
-    }
-
-    stepsSincePrint_ = 0;
-    maxVolumeError_ = 0;
-    clampedCells_ = 0;
-    maxRelaxation_ = maxFluidRelaxation_ = maxParticleCourant_ = maxFluidCourant_ = 0;
-    bytes_ = 0;
-    tDem_ = tToParticles_ = tGather_ = tDeposit_ = tFluid_ = 0;
+    diag_.printChecks(state);
 }
 
 
@@ -953,8 +820,8 @@ void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
     {
         if (number > 0) target = min(target, dt*limit/number);
     };
-    keep(stepRelaxation_, limitRelaxation_);
-    keep(stepParticleCourant_, limitParticleCourant_);
+    keep(diag_.step().relaxation, limitRelaxation_);
+    keep(diag_.step().particleCourant, limitParticleCourant_);
     keep(fluidCourant, limitFluidCourant_);
     const scalar dtd = dem_->timeStep();
     label steps = max(label(1), label(std::floor(target/dtd*(1 + 1e-12))));
@@ -999,11 +866,11 @@ void Foam::nearbedCoupling::evolve()
     }
     exchange_->resetBytes();
 
-    const scalar t0 = clock_.elapsedTime();
+    const scalar t0 = diag_.now();
     dem_->beginInputs();
     toParticles();
     dem_->endInputs();
-    const scalar t1 = clock_.elapsedTime();
+    const scalar t1 = diag_.now();
 
     dem_->run(demSteps_);
     // the DEM restart of a write time, before the gather: write_restart
@@ -1014,10 +881,10 @@ void Foam::nearbedCoupling::evolve()
         if (Pstream::master()) mkDir(demRestart(true).path());
         dem_->writeRestart(demRestart(true));
     }
-    const scalar t2 = clock_.elapsedTime();
+    const scalar t2 = diag_.now();
 
     exchange_->gather(particles_);
-    const scalar t3 = clock_.elapsedTime();
+    const scalar t3 = diag_.now();
 
     depositParticles();
     source_->set
@@ -1025,17 +892,9 @@ void Foam::nearbedCoupling::evolve()
         solid_->drag(), solid_->dragCoeff(), solid_->volume(), solid_->momentum(),
         U_, dt
     );
-    const scalar t4 = clock_.elapsedTime();
+    const scalar t4 = diag_.now();
 
-    stepToParticles_ = t1 - t0;
-    stepDem_ = t2 - t1;
-    stepGather_ = t3 - t2;
-    stepDeposit_ = t4 - t3;
-    tToParticles_ += stepToParticles_;
-    tDem_ += stepDem_;
-    tGather_ += stepGather_;
-    tDeposit_ += stepDeposit_;
-    bytes_ += exchange_->bytesSent();
+    diag_.times(t1 - t0, t2 - t1, t3 - t2, t4 - t3, exchange_->bytesSent());
 
     // Relaxation and particle Courant numbers
     scalar relax = 0, courant = 0;
@@ -1064,25 +923,19 @@ void Foam::nearbedCoupling::evolve()
         );
     }
     reduce(fluidRelax, maxOp<scalar>());
-    maxFluidRelaxation_ = max(maxFluidRelaxation_, fluidRelax);
-    stepFluidRelaxation_ = fluidRelax;
-    maxRelaxation_ = max(maxRelaxation_, relax);
-    maxParticleCourant_ = max(maxParticleCourant_, courant);
-    stepRelaxation_ = relax;
-    stepParticleCourant_ = courant;
+    diag_.numbers(relax, fluidRelax, courant);
 }
 
 
 void Foam::nearbedCoupling::fluidStarts()
 {
-    tFluidStart_ = clock_.elapsedTime();
+    diag_.fluidStarts();
 }
 
 
 void Foam::nearbedCoupling::fluidEnds()
 {
-    tFluidStep_ = clock_.elapsedTime() - tFluidStart_;
-    tFluid_ += tFluidStep_;
+    diag_.fluidEnds();
 }
 
 
@@ -1090,14 +943,12 @@ void Foam::nearbedCoupling::afterFluid()
 {
     const scalar dt = runTime_.deltaTValue();
     source_->close(U_, dt);
-    ++stepsSincePrint_;
 
     const scalarField co
     (
         0.5*fvc::surfaceSum(mag(phi_))().primitiveField()/mesh_.V()*dt
     );
     const scalar fluidCourant = gMax(co);
-    maxFluidCourant_ = max(maxFluidCourant_, fluidCourant);
     if (adaptive_) adaptDeltaT(fluidCourant);
 
     // Largest and (negated) smallest over the ranks, in one reduction
@@ -1111,36 +962,11 @@ void Foam::nearbedCoupling::afterFluid()
     MPI_Allreduce(mine, extreme, 5, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     label n = particles_.size();
     reduce(n, sumOp<label>());
-    if (record_.valid())
-    {
-        const vector impulse = -source_->target();
-        const vector& fluid = source_->applied();
-        const vector& open = source_->open();
-        record_() << runTime_.value() << ' ' << n << ' '
-            << impulse.x() << ' ' << impulse.y() << ' ' << impulse.z() << ' '
-            << fluid.x() << ' ' << fluid.y() << ' ' << fluid.z() << ' '
-            << open.x() << ' ' << open.y() << ' ' << open.z() << ' '
-            << stepVolumeError_ << ' ' << stepClamped_ << ' '
-            << stepRelaxation_ << ' ' << stepParticleCourant_ << ' '
-            << fluidCourant << ' ' << tFluidStep_ << ' ' << stepDem_ << ' '
-            << stepToParticles_ << ' ' << stepGather_ << ' ' << stepDeposit_
-            << ' ' << extreme[0] << ' ' << -extreme[2] << ' ' << extreme[1]
-            << ' ' << -extreme[4] << ' ' << extreme[3] << ' '
-            << stepFluidRelaxation_ << endl;
-    }
-
-    // Progress
-    const scalar wall = clock_.elapsedTime() - wallStart_;
-    const scalar done = runTime_.value() - simStart_;
-    const scalar left = runTime_.endTime().value() - runTime_.value();
-    const scalar coupling = stepToParticles_ + stepGather_ + stepDeposit_;
-    Info<< "Coupling: t = " << runTime_.timeName().c_str() << " of "
-        << g6(runTime_.endTime().value()).c_str() << "; step: fluid "
-        << g6(1e3*tFluidStep_).c_str() << " ms, DEM " << g6(1e3*stepDem_).c_str()
-        << " ms, coupling " << g6(1e3*coupling).c_str() << " ms; "
-        << g6(wall).c_str() << " s elapsed, about "
-        << g6(done > 0 ? max(scalar(0), wall*left/done) : 0).c_str() << " s left"
-        << endl;
+    diag_.endStep
+    (
+        fluidCourant, n, -source_->target(), source_->applied(), source_->open(),
+        extreme
+    );
 
     if (writesNow())
     {
@@ -1157,7 +983,7 @@ void Foam::nearbedCoupling::afterFluid()
     }
     if
     (
-        (checkInterval_ > 0 && stepsSincePrint_ >= checkInterval_)
+        (checkInterval_ > 0 && diag_.steps() >= checkInterval_)
      || (checkInterval_ == 0 && writesNow())
     )
     {

@@ -52,6 +52,7 @@ SourceFiles
 #include "pressureGradientForce.H"
 #include "bedElevationModel.H"
 #include "momentumSourceModel.H"
+#include "couplingDiagnostics.H"
 
 namespace Foam
 {
@@ -152,34 +153,8 @@ class nearbedCoupling
         scalar dMax_;
 
 
-        // Diagnostics since the last print
-        label stepsSincePrint_;
-        scalar maxVolumeError_;
-        label clampedCells_;
-        label clampedCellsTotal_;
-        scalar maxRelaxation_;
-        scalar maxFluidRelaxation_;
-        scalar maxParticleCourant_;
-        scalar maxFluidCourant_;
-        long long bytes_;
-
-        // Timings [s] since the last print, and in all
-        clockTime clock_;
-        scalar tDem_, tToParticles_, tGather_, tDeposit_, tFluid_;
-        scalar tFluidStart_;
-        scalar tFluidStep_;
-
-        // This step's values, for the record
-        scalar stepToParticles_, stepDem_, stepGather_, stepDeposit_;
-        scalar stepVolumeError_, stepRelaxation_, stepFluidRelaxation_;
-        scalar stepParticleCourant_;
-        label stepClamped_;
-        scalar wallStart_;
-        scalar simStart_;
-
-        //- Per coupling step record (master only):
-        //  postProcessing/coupling/<start time>/coupling.dat
-        autoPtr<OFstream> record_;
+        //- Timers, maxima, the record and the printed checks
+        couplingDiagnostics diag_;
 
 
     // Private Member Functions
