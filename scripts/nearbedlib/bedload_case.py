@@ -4,7 +4,7 @@ Two kinds of case:
 
 - coupled (a CFD/ folder beside DEM/, cases/bedload): LIGGGHTS particle dump, OpenFOAM fields
   and the coupling's per-step record; gives q with its steady state, both Shields numbers, the
-  bed surface, the mobile layer and the profiles.
+  bed surface, the mobile layer, the profiles and the bedload laws at the Shields number.
 - standalone (DEM/ only, cases/standalone_bedload): the DEM with the analytic channel flow;
   gives q with its steady state and the Shields number of the input's slope.
 
@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import foam_case, lammps_dump, profiles, records, timeseries, transport
+from . import bedload_laws, foam_case, lammps_dump, profiles, records, timeseries, transport
 
 # the 'nearbed:' line of DEM/log.liggghts
 COMMON_KEYS = ("D", "rho_p", "rho_f", "nu", "g", "Lx", "Ly", "dt")
@@ -617,6 +617,8 @@ def analyse_coupled(case, dump, steady_from=None):
     for key in ("model", "bottom", "flow"):
         if key in p:
             res.summary[key] = p[key]
+    res.summary["laws_q_nu"] = {name: float(law.function(theta))
+                                for name, law in bedload_laws.LAWS.items()}
     return res
 
 

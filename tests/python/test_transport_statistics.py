@@ -163,7 +163,7 @@ def test_the_report_gives_the_lower_bound_where_blocking_finds_no_plateau():
     """`nearbed transport` on a steady record without a blocking plateau (the AR(1) above,
     tau_int = 99.5 samples over 300): no error bar, but the summary and the printed line carry
     the largest blocked error as a lower bound of it; a record with an error bar has none."""
-    from nearbedlib import bedload_case, cli
+    from nearbedlib import bedload_case, transport_report
     t = np.arange(300.0)
     x = 1e-6 * (5.0 + 0.1 * ar1(300, 0.99, 1.0, 14))
     res = bedload_case.Result("coupled", {}, t, x, 0, True, float(x.mean()))
@@ -171,10 +171,10 @@ def test_the_report_gives_the_lower_bound_where_blocking_finds_no_plateau():
     bound = ts.blocking_lower_bound(x)
     assert res.summary["q_uncertainty"] is None and res.summary["q_uncertainty_min"] == bound
     assert f"NO ERROR ESTIMATE: at least +- {bound:.1e} by blocking; 300 frames" \
-        in cli._averaging_line(res)
+        in transport_report._averaging_line(res)
     white = 1e-6 * (5.0 + 0.1 * np.random.default_rng(7).normal(0.0, 1.0, 4096))
     tw = np.arange(4096.0)
     st = ts.steady_state(tw, white, 0)
     res = bedload_case.Result("coupled", {}, tw, white, 0, True, float(white.mean()), st)
     res.summary = bedload_case._statistics_summary(res)
-    assert "q_uncertainty_min" not in res.summary and "at least" not in cli._averaging_line(res)
+    assert "q_uncertainty_min" not in res.summary and "at least" not in transport_report._averaging_line(res)

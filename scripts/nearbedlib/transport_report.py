@@ -1,0 +1,165 @@
+"""The report of `nearbed transport`: the printed summary, the plots and the files written
+(transport.csv, transport.json) of what bedload_case.analyse found. It prints and draws the
+summary; it does not add to it.
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+from . import bedload_case, channel, profiles
+
+
+def _pm(value, err, fmt):
+    """'value +- err' (err None: not known)."""
+    return f"{value:{fmt}} +- " + (f"{err:.1e}" if err is not None else "n/a")
+
+
+def write_series(path, t, q):
+    with open(path, "w") as f:
+        f.write("time,q\n")
+        for ti, qi in zip(t, q):
+            f.write(f"{ti:.6g},{qi:.9e}\n")
+
+
+def write_summary(path, summary):
+    """The summary as JSON; arrays as lists, NaN (no grains in a slab) as null."""
+    def plain(x):
+        if isinstance(x, dict):
+            return {k: plain(v) for k, v in x.items()}
+        if isinstance(x, np.ndarray):
+            x = x.tolist()
+        if isinstance(x, (list, tuple)):
+            return [plain(v) for v in x]
+        if isinstance(x, (float, np.floating)):
+            return float(x) if np.isfinite(x) else None
+        if isinstance(x, np.integer):
+            return int(x)
+        return x
+    with open(path, "w") as f:
+        json.dump(plain(summary), f, indent=1)
+        f.write("\n")
+
+
+def _averaging_line(res):
+    st = res.steady
+    t_from = res.t[res.start]
+    if st is not None:
+        return (f"  transport rate   q     = {_pm(res.q_mean, st.error, '.4e')} m^2/s "
+                f"(steady from t = {t_from:.3f} s, MSER-5; blocking: {st.blocks} blocks of "
+                f"{st.block_size} frames)\n"
+                f"  autocorrelation  tau_int = {st.tau_int:.3g} +- {st.tau_int_error:.1g} s "
+                f"({st.tau_int / st.dt:.3g} frames; the blocking plateau gives "
+                f"{st.tau_int_blocking:.3g} s)")
+    state = ("steady from t = {:.3f} s, NO ERROR ESTIMATE" if res.start_is_steady else
+             "NOT STEADY, mean from t = {:.3f} s").format(t_from)
+    bound = res.summary.get("q_uncertainty_min") if res.summary else None
+    if bound is not None:
+        # the blocked error still grows at the largest block: the error is at least that;
+        # independent records (Allrun -shift) give it
+        state += f": at least +- {bound:.1e} by blocking"
+    return (f"  transport rate   q     = {_pm(res.q_mean, None, '.4e')} m^2/s ({state}; "
+            f"{len(res.t) - res.start} frames)")
+
+
+def _report_standalone(args, res):
+    from . import plots   # matplotlib only where a plot is drawn
+    p, sm = res.params, res.summary
+    out_png = os.path.join(args.case, "transport.png")
+    z0, depth = p["zflow"], p["H"]
+
+    def u_of_z(z):   # the input's channel flow, from its no-slip plane z0
+        return channel.half_poiseuille((z - z0).clip(0, depth), p["g"] * p["S"], p["nu"], depth)
+
+    frames = res.frames
+    last = frames[-max(1, len(frames) // 10):]
+    z = np.concatenate([fr["z"] for _, fr in last])
+    vx = np.concatenate([fr["vx"] for _, fr in last])
+    err = res.steady.error if res.steady else None
+    plots.plot_bedload(out_png, res.t, res.q, res.q_mean, z, vx, z0, depth, u_of_z,
+                       f"Theta = {sm['Theta']:.3f}, Ga = {sm['Ga']:.2f}: q = {res.q_mean:.3e} "
+                       f"m^2/s, Phi = {sm['Phi']:.3e}", res.t[res.start], err,
+                       res.steady is not None)
+    print(f"nearbed transport: {len(res.t)} frames over t = {res.t[0]:.3f} .. {res.t[-1]:.3f} s")
+    print(f"  Shields number   Theta = {sm['Theta']:.4f}")
+    print(f"  Galileo number   Ga    = {sm['Ga']:.4f}")
+    print(_averaging_line(res))
+    print(f"  Einstein number  Phi   = {sm['Phi']:.4e}")
+    print(f"  viscous scaling  q_nu  = {sm['q_nu']:.4e}")
+    return [out_png]
+
+
+def _report_coupled(args, res):
+    from . import bedload_laws, plots   # matplotlib only where a plot is drawn
+    p, sm = res.params, res.summary
+    d = p["D"]
+    st = res.steady
+    err = st.error if st else None
+    t_from = res.t[res.start]
+    laws = {name: (law.label, law.function) for name, law in bedload_laws.LAWS.items()}
+    title = (f"Theta = {sm['Theta']:.3f} (force balance), {sm['Theta_cfd']:.3f} (CFD), "
+             f"Ga = {sm['Ga']:.3g}\nq = {res.q_mean:.3e} m^2/s, Phi = {sm['Phi']:.3e}")
+    files = [os.path.join(args.case, n) for n in
+             ("transport.png", "transport_profiles.png", "transport_laws.png")]
+    plots.plot_transport_series(files[0], res.t, res.q, t_from, res.q_mean, err,
+                                res.start_is_steady, title, sm.get("q_uncertainty_min"))
+    g, fl = res.grains, res.fluid
+    plots.plot_profiles(files[1], g["zc"], g["phi"], g["phi_mobile"], g["u_p"], fl.centres,
+                        fl.u, fl.eps, g["z_bed"], g["h_mobile"], d,
+                        title + f", mean over t = {t_from:.3g} .. {res.t[-1]:.3g} s")
+    phi_err = None if err is None else sm["Phi"] * err / res.q_mean if res.q_mean else None
+    plots.plot_laws(files[2], laws, sm["Ga"],
+                    {"this run, Theta from the force balance": (sm["Theta"], sm["Phi"], phi_err),
+                     "this run, Theta from the CFD stress": (sm["Theta_cfd"], sm["Phi"], phi_err)},
+                    title)
+    drag = sm["drag_per_area_Pa"]
+    print(f"nearbed transport: coupled case, {len(res.t)} frames over t = {res.t[0]:.3f} .. "
+          f"{res.t[-1]:.3f} s")
+    print(_averaging_line(res))
+    print(f"  bed surface      z_b   = {sm['z_bed_m'] * 1e3:.4f} mm (solid fraction "
+          f"{profiles.BED_SOLID_FRACTION}), {sm['bed_thickness_D']:.2f} D above the frozen grains")
+    print(f"  mobile layer     h_m   = {sm['h_mobile_m'] * 1e3:.4f} mm = {sm['h_mobile_D']:.2f} D")
+    print(f"  fluid depth      h_f   = {sm['h_fluid_m'] * 1e3:.4f} mm = "
+          f"{sm['h_fluid_m'] / d:.2f} D")
+    print(f"  bed shear stress tau_b = {sm['tau_b_balance_Pa']:.4e} Pa (force balance), "
+          f"{sm['tau_b_cfd_Pa']:.4e} Pa (CFD fluid stress at z_b)")
+    print(f"  Shields number   Theta = {sm['Theta']:.4f} (force balance), "
+          f"{sm['Theta_cfd']:.4f} (CFD)")
+    print(f"  Einstein number  Phi   = {sm['Phi']:.4e}")
+    print(f"  viscous scaling  q_nu  = {sm['q_nu']:.4e}")
+    print(f"  Galileo number   Ga    = {sm['Ga']:.4f}")
+    print(f"  particle Reynolds Re_p = {sm['Re_p']:.4g} (shear rate at the bed times D^2 / nu)")
+    print(f"  bulk Reynolds    Re_b  = {sm['Re_bulk']:.4g}, Froude number Fr = {sm['Fr']:.3g}")
+    print(f"  drag on grains   {'n/a' if drag is None else f'{drag:.4e}'} Pa per bed area "
+          f"(coupling record), {sm['drag_fluid_balance_Pa']:.4e} Pa (fluid momentum balance: "
+          f"the drag and the pressure's force on the grains)")
+    print("  laws at Theta:   " + ", ".join(f"{bedload_laws.LAWS[n].label} q_nu = {v:.3e}"
+                                           for n, v in sm["laws_q_nu"].items()))
+    return files
+
+
+def cmd_transport(args):
+    try:
+        res = bedload_case.analyse(args.case, args.dump, args.steady_from)
+    except bedload_case.CaseError as err:
+        raise SystemExit(f"nearbed transport: {err}")
+    for warning in res.warnings:
+        print(f"nearbed transport: warning: {warning}", file=sys.stderr)
+    if res.failure:
+        print(f"nearbed transport: warning: {res.failure}; q is the mean from t = "
+              f"{res.t[res.start]:.4g} s without an uncertainty", file=sys.stderr)
+    out_csv = os.path.join(args.case, "transport.csv")
+    write_series(out_csv, res.t, res.q)
+    report = _report_coupled if res.kind == "coupled" else _report_standalone
+    files = [out_csv] + report(args, res)
+    summary = args.json or (os.path.join(args.case, "transport.json")
+                            if res.kind == "coupled" else None)
+    if summary:
+        write_summary(summary, res.summary)
+        files.append(summary)
+    print(f"  wrote {', '.join(files)}")
+    if args.require_steady and res.steady is None:
+        print(f"nearbed transport: {res.failure} (--require-steady)", file=sys.stderr)
+        return 1
+    return 0
