@@ -19,7 +19,7 @@ solver's ExecutionTime (CPU) and ClockTime (wall) from its log over its time ste
 and the first step left out), per simulated second. The cost is set by the settings, not by the
 state of the bed, so short runs (`--end 0.2`) measure it; the error needs the full length.
 
-Fixed particle. scripts/study_fixed_particle.py's held sphere (A = F_x / (3 pi mu D u(h))) at a
+Fixed particle. `nearbed study fixed-particle`'s held sphere (A = F_x / (3 pi mu D u(h))) at a
 few h/D at Re_p = 1, the same settings as axes; the error of a setting is the mean over the
 points of |A / A_ref - 1| against the finest settings, and beside it against the resolved
 reference (data/resolved_sphere.csv), the physical truth. The fluid there is steady, so the
@@ -52,6 +52,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import bedload_runs, environment
+from . import study_fixed_particle as sfp
 from .timeseries import combine_estimates as combine
 
 SHIFTS = bedload_runs.STATE_SHIFTS     # the initial states of --states N
@@ -329,8 +330,7 @@ FIXED_POINTS = ((0.52, 1.0), (1.0, 1.0), (2.5, 1.0), (5.0, 1.0))
 
 
 def run_fixed(root, setting, point, resolved):
-    """One held-sphere run (scripts/study_fixed_particle.py); the ledger row."""
-    import study_fixed_particle as sfp    # scripts/ is on sys.path (scripts/nearbed, tests)
+    """One held-sphere run (`nearbed study fixed-particle`); the ledger row."""
     hd, re_p = point
     o = setting.options
     folder = os.path.join(root, setting.label, f"h{hd:g}_Re{re_p:g}")
@@ -684,7 +684,6 @@ def cmd_accuracy(args):
         have = ledger.keys()
         failures = []
         if "fixed" in parts:
-            import study_fixed_particle as sfp
             resolved = sfp.reference()
             for s in fixed:
                 for p in points:

@@ -8,8 +8,9 @@ import os
 import shlex
 import subprocess
 
-from . import (bed, bench_accuracy, bench_stability, channel, environment, foam_case,
-               resolved_cli, transport_report, validate)
+from . import (bed, bench_accuracy, bench_coupling, bench_foam, bench_liggghts, bench_skips,
+               bench_stability, channel, environment, foam_case, resolved_cli, study_fixed_particle,
+               study_pressure_force, study_settling, sweep_bedload, transport_report, validate)
 
 
 def absolute_path(path):
@@ -101,6 +102,12 @@ def cmd_env(args):
     return 0
 
 
+def command_words(args):
+    """The command and its subcommands as given ('transport', 'bench foam', 'resolved run')."""
+    return " ".join(value for name, value in vars(args).items()
+                    if name == "command" or name.endswith("_command"))
+
+
 def main(argv):
     parser = argparse.ArgumentParser(prog="nearbed", description="Run nearbed cases and post-process them.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -165,10 +172,17 @@ def main(argv):
     validate.add_subcommands(sub)
     bench = sub.add_parser("bench", help="benchmarks (docs/benchmarks.md)")
     benches = bench.add_subparsers(dest="bench_command", required=True)
-    bench_accuracy.add_subcommand(benches)
-    bench_stability.add_subcommand(benches)
+    for module in (bench_accuracy, bench_stability, bench_liggghts, bench_foam, bench_coupling,
+                   bench_skips):
+        module.add_subcommand(benches)
+    study = sub.add_parser("study", help="studies of the coupling (docs/coupling.md, "
+                                         "docs/validation.md, docs/transport.md)")
+    studies = study.add_subparsers(dest="study_command", required=True)
+    for module in (study_settling, study_fixed_particle, study_pressure_force):
+        module.add_subcommand(studies)
+    sweep_bedload.add_subcommand(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
     except environment.NotFoundError as err:
-        raise SystemExit(f"nearbed {args.command}: {err}")
+        raise SystemExit(f"nearbed {command_words(args)}: {err}")

@@ -1,6 +1,6 @@
 """Set up, run and read the OpenFOAM open-channel case of nearbed.
 
-Helpers of the nearbedFoam tests (tests/foam), the benchmark (scripts/bench_foam.py) and
+Helpers of the nearbedFoam tests (tests/foam), the benchmark (`nearbed bench foam`) and
 `nearbed profile`.  Fields are read and written in OpenFOAM's ASCII format (a binary or
 compressed field is refused with what to do); the template case is cases/open_channel/CFD.
 """

@@ -1,4 +1,4 @@
-"""Smoke run of scripts/bench_skips.py with tiny settings: two switches over 0.02 s of the bedload
+"""Smoke run of `nearbed bench skips` with tiny settings: two switches over 0.02 s of the bedload
 case on one rank; the table has a row per configuration, the balances closed in every run, and
 the switches reached the runs (the inputs sent follow allInputs). No timing is asserted."""
 import os
@@ -8,14 +8,14 @@ import sys
 
 from nearbedlib import environment
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
-                      "bench_skips.py")
+NEARBED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                       "nearbed")
 
 
 def test_bench_skips_smoke(tmp_path):
     env = environment.run_environment(openfoam=True)
-    out = subprocess.run([sys.executable, SCRIPT, "--end", "0.02", "--np", "1", "--switches",
-                          "static", "inputs", "--keep", str(tmp_path)], env=env,
+    out = subprocess.run([sys.executable, NEARBED, "bench", "skips", "--end", "0.02", "--np", "1",
+                          "--switches", "static", "inputs", "--keep", str(tmp_path)], env=env,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          universal_newlines=True, errors="replace", timeout=900)
     assert out.returncode == 0, out.stdout[-3000:]

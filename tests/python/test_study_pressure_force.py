@@ -1,4 +1,4 @@
-"""scripts/study_pressure_force.py: the pressure's force on the solid of a periodic block,
+"""nearbedlib/study_pressure_force.py: the pressure's force on the solid of a periodic block,
 against the discrete sum in closed form. With p = sin(k x) and eps = a + b cos(k x) on nx cells
 of dx along x (k = 2 pi / Lx), the central difference of p is cos(k x) sin(k dx) / dx, and
 sum_i cos^2(k x_i) = nx / 2 (the cos term of a alone sums to zero), so
@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-import study_pressure_force as spf
+from nearbedlib import study_pressure_force as spf
 
 
 def test_pressure_force_of_a_sine():

@@ -1,4 +1,4 @@
-"""The Shields sweep's rows and report (scripts/sweep_bedload.py), on hand-made summaries: a bed
+"""The Shields sweep's rows and report (nearbedlib/sweep_bedload.py), on hand-made summaries: a bed
 at rest, a record that is not steady, a steady one with its error bar, and a CSV written before
 the columns end_s, steady and h_mobile_D existed."""
 import csv
@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-import sweep_bedload as sweep
 from nearbedlib import bedload_laws, timeseries
+from nearbedlib import sweep_bedload as sweep
 
 
 def summary(theta, q, q_uncertainty, steady, phi_over_q=8.2e3):

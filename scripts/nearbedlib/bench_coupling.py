@@ -11,8 +11,8 @@ step with the fluid frozen (frozenFluid) against LIGGGHTS alone with fix nearbed
 same grains and steps (its Loop time; the fix then reads the analytic flow and a bed plane
 instead of the coupled inputs).
 
-    /usr/bin/python3 scripts/bench_coupling.py                   # 23 112 grains, 1 and 2 ranks
-    /usr/bin/python3 scripts/bench_coupling.py --repeat 2 1 --steps 10 --nprocs 1   # a quick look
+    /usr/bin/python3 scripts/nearbed bench coupling      # 23 112 grains, 1 and 2 ranks
+    /usr/bin/python3 scripts/nearbed bench coupling --repeat 2 1 --steps 10 --nprocs 1   # a quick look
 
 Wall times on a shared 2-core machine: compare the ratios measured in one run.
 """
@@ -24,9 +24,8 @@ import tempfile
 
 import numpy as np
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import coupled_case as cc
-from nearbedlib import bedload_runs, environment
+from . import bedload_runs, environment
+from . import coupled_case as cc
 
 DT_FLUID = 5e-4          # the case's fluid step (50 DEM steps of 1e-5 s)
 
@@ -92,15 +91,7 @@ def summary(case, skip):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--repeat", type=int, nargs=2, default=[6, 4], metavar=("RX", "RY"),
-                    help="the saved bed repeated RX x RY times (default 6 4: 23 112 grains)")
-    ap.add_argument("--steps", type=int, default=30, help="coupling steps per run (30)")
-    ap.add_argument("--skip", type=int, default=5, help="first steps left out (5)")
-    ap.add_argument("--nprocs", type=int, nargs="+", default=[1, 2], help="ranks (1 2)")
-    ap.add_argument("--keep", help="write the cases here instead of a temporary directory")
-    args = ap.parse_args()
+def cmd_coupling(args):
     rx, ry = args.repeat
     root = args.keep or tempfile.mkdtemp(prefix="nearbed_bench_coupling_")
     print(f"bed repeated {rx} x {ry}, {args.steps} coupling steps of 50 DEM steps; cases in {root}")
@@ -144,7 +135,18 @@ def main():
         step = frozen["t_dem"] + frozen["t_to_particles"] + frozen["t_gather"] + frozen["t_deposit"]
         print(f"np {nprocs}: coupled step with the fluid frozen / LIGGGHTS alone with the fix "
               f"= {step / alone['alone']:.3f}")
+    return 0
 
 
-if __name__ == "__main__":
-    main()
+def add_subcommand(benches):
+    """`nearbed bench coupling`, a parser of the `bench` group."""
+    p = benches.add_parser("coupling", help="cost of the coupling on a repeated bed, 1 and 2 ranks",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--repeat", type=int, nargs=2, default=[6, 4], metavar=("RX", "RY"),
+                   help="the saved bed repeated RX x RY times (default 6 4: 23 112 grains)")
+    p.add_argument("--steps", type=int, default=30, help="coupling steps per run (30)")
+    p.add_argument("--skip", type=int, default=5, help="first steps left out (5)")
+    p.add_argument("--nprocs", type=int, nargs="+", default=[1, 2], help="ranks (1 2)")
+    p.add_argument("--keep", help="write the cases here instead of a temporary directory")
+    p.set_defaults(func=cmd_coupling)

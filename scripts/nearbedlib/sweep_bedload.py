@@ -20,11 +20,11 @@ the report combines the rows of a point by inverse variance, their error scaled 
 scatter more than their blocking errors say (timeseries.combine_estimates): between 10 s records
 of one point q scatters by about +-9 %, several times one record's blocking error.
 
-    /usr/bin/python3 scripts/sweep_bedload.py                  # the sweep of docs/validation.md
-    /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2  # two points at a time, one rank each
-    /usr/bin/python3 scripts/sweep_bedload.py --models A2 --thetas 0.05 0.3 --end 3   # a part
-    /usr/bin/python3 scripts/sweep_bedload.py --np 1 --jobs 2 --end 10 --states 4   # error bars
-    /usr/bin/python3 scripts/sweep_bedload.py --report    # table and data/bedload_sweep.png
+    /usr/bin/python3 scripts/nearbed sweep                  # the sweep of docs/validation.md
+    /usr/bin/python3 scripts/nearbed sweep --np 1 --jobs 2  # two points at a time, one rank each
+    /usr/bin/python3 scripts/nearbed sweep --models A2 --thetas 0.05 0.3 --end 3   # a part
+    /usr/bin/python3 scripts/nearbed sweep --np 1 --jobs 2 --end 10 --states 4   # error bars
+    /usr/bin/python3 scripts/nearbed sweep --report    # table and data/bedload_sweep.png
 """
 import argparse
 import concurrent.futures
@@ -35,8 +35,7 @@ import os
 import tempfile
 import time
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import bedload_runs, environment
+from . import bedload_runs, environment
 
 COLUMNS = ["model", "bottom", "flow", "Theta", "Phi", "q_nu", "Ga", "Re_p", "Re_bulk",
            "steady_from_s", "q_uncertainty", "wall_s", "Theta_target", "Theta_cfd", "q",
@@ -139,7 +138,7 @@ def run_parameter(case, name):
 def error_lower_bound(case, start):
     """Lower bound of the error of q from the case's q(t) (transport.csv) after `start` [s]:
     for summaries written before `nearbed transport` gave it (q_uncertainty_min)."""
-    from nearbedlib import timeseries
+    from . import timeseries
     path = os.path.join(case, "transport.csv")
     if not os.path.isfile(path) or math.isnan(start):
         return math.nan
@@ -194,7 +193,7 @@ def combine_states(rows):
     scaled up by their scatter, timeseries.combine_estimates; the errors of q_error), Phi and
     q_nu scaled with q, the plain mean of the other
     numbers; `states` counts the rows, `state_chi2` is their chi2 per degree of freedom."""
-    from nearbedlib import timeseries
+    from . import timeseries
     groups = {}
     for r in rows:
         groups.setdefault((r["model"], r["bottom"], r["flow"], r["Theta_target"]), []).append(r)
@@ -241,7 +240,7 @@ def threshold_fit(theta, q_nu, sigma):
 def report(path, plot):
     """A markdown table of the sweep (one row per point) and the plot: Phi against the
     force-balance Shields number, one series per model and bottom, the laws at the case's Ga."""
-    from nearbedlib import bedload_laws
+    from . import bedload_laws
     rows = combine_states(read_rows(path))
     print("| model | bottom | flow | Theta | Theta_cfd | Phi | q_nu | q_nu / cubic | "
           "q_nu / Ouriemi | mobile layer [D] | steady from [s] | end [s] | states |")
@@ -337,31 +336,10 @@ def report(path, plot):
     print(f"\nplot: {plot}")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--models", nargs="+", default=None, help="only these models")
-    ap.add_argument("--thetas", type=float, nargs="+", default=None,
-                    help="only these Shields numbers (rough bottom, open channel)")
-    ap.add_argument("--end", type=float, default=12.0,
-                    help="simulated time per point [s] (12: the steady state starts after 2 to 4 s)")
-    ap.add_argument("--np", type=int, default=2, dest="nprocs", help="ranks per point (2)")
-    ap.add_argument("--jobs", type=int, default=1,
-                    help="points run at the same time (1); --np 1 --jobs 2 uses two cores best")
-    ap.add_argument("--out", default=str(environment.DATA / "bedload_sweep.csv"),
-                    help="the CSV (default data/bedload_sweep.csv); rows already in it are kept")
-    ap.add_argument("--states", type=int, default=1,
-                    choices=range(1, len(bedload_runs.STATE_SHIFTS) + 1), metavar="N",
-                    help="initial states per point (1): the saved bed shifted by "
-                         f"{', '.join(f'{x:g}' for x in bedload_runs.STATE_SHIFTS)} D")
-    ap.add_argument("--keep", help="run the cases here instead of a temporary directory")
-    ap.add_argument("--report", action="store_true",
-                    help="do not run: print the table of the CSV and write its plot")
-    ap.add_argument("--plot", default=str(environment.DATA / "bedload_sweep.png"),
-                    help="the plot of --report (default data/bedload_sweep.png)")
-    args = ap.parse_args()
+def cmd_sweep(args):
     if args.report:
         report(args.out, args.plot)
-        return
+        return 0
     points = default_points()
     if args.thetas:
         points = [(m, "rough", "open", t) for m in ("standard", "ewy", "A1", "A2")
@@ -375,7 +353,7 @@ def main():
     with open(args.out, "a", newline="") as f:
         if new_file:
             f.write("# Shields sweep of the coupled bedload case (cases/bedload): "
-                    "scripts/sweep_bedload.py; Theta from the force balance, Theta_cfd from the "
+                    "nearbed sweep; Theta from the force balance, Theta_cfd from the "
                     "fluid stress at the bed surface; q_uncertainty empty where the record gave "
                     "no error estimate (nan)\n")
         w = csv.DictWriter(f, fieldnames=COLUMNS)
@@ -400,6 +378,31 @@ def main():
                       f"{row['Theta_target']:5g} shift {row['shift']:g}: Phi {row['Phi']:.4g}, q_nu {row['q_nu']:.4g} "
                       f"(+- {row['q_uncertainty']:.2g} m^2/s in q), Theta {row['Theta']:.3f} / "
                       f"{row['Theta_cfd']:.3f} (cfd), {row['wall_s']:.0f} s", flush=True)
+    return 0
 
-if __name__ == "__main__":
-    main()
+
+def add_subcommand(sub):
+    """`nearbed sweep`, a parser of the top-level commands."""
+    p = sub.add_parser("sweep", help="the Shields sweep of the coupled bedload case "
+                                     "(data/bedload_sweep.csv)",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--models", nargs="+", default=None, help="only these models")
+    p.add_argument("--thetas", type=float, nargs="+", default=None,
+                   help="only these Shields numbers (rough bottom, open channel)")
+    p.add_argument("--end", type=float, default=12.0,
+                   help="simulated time per point [s] (12: the steady state starts after 2 to 4 s)")
+    p.add_argument("--np", type=int, default=2, dest="nprocs", help="ranks per point (2)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="points run at the same time (1); --np 1 --jobs 2 uses two cores best")
+    p.add_argument("--out", default=str(environment.DATA / "bedload_sweep.csv"),
+                   help="the CSV (default data/bedload_sweep.csv); rows already in it are kept")
+    p.add_argument("--states", type=int, default=1,
+                   choices=range(1, len(bedload_runs.STATE_SHIFTS) + 1), metavar="N",
+                   help="initial states per point (1): the saved bed shifted by "
+                        f"{', '.join(f'{x:g}' for x in bedload_runs.STATE_SHIFTS)} D")
+    p.add_argument("--keep", help="run the cases here instead of a temporary directory")
+    p.add_argument("--report", action="store_true",
+                   help="do not run: print the table of the CSV and write its plot")
+    p.add_argument("--plot", default=str(environment.DATA / "bedload_sweep.png"),
+                   help="the plot of --report (default data/bedload_sweep.png)")
+    p.set_defaults(func=cmd_sweep)

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Benchmark of the nearbed drag laws and of fix nearbed/drag in a DEM bed.
 
 Two parts, printed as Markdown tables:
@@ -19,7 +18,7 @@ Two parts, printed as Markdown tables:
 
 Example (the fork is found as nearbedlib/environment.py says: $NEARBED_LIGGGHTS, else the
 build's):
-    /usr/bin/python3 scripts/bench_liggghts.py --decompose
+    /usr/bin/python3 scripts/nearbed bench liggghts --decompose
 """
 
 import argparse
@@ -38,9 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from nearbedlib import environment  # noqa: E402
-from nearbedlib.lammps_dump import read_dump  # noqa: E402
+from . import environment
+from .lammps_dump import read_dump
 
 LAW_SOURCE = environment.REPO / "scripts" / "bench" / "bench_drag_law.cpp"
 LAW_INCLUDE = environment.REPO / "liggghts_src"
@@ -442,9 +440,12 @@ def markdown(law, dem, info):
     return "\n".join(out)
 
 
-def parse_args(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_subcommand(benches):
+    """`nearbed bench liggghts`, a parser of the `bench` group."""
+    p = benches.add_parser("liggghts", help="cost of the drag laws and of fix nearbed/drag in a "
+                                            "DEM bed",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--liggghts", type=os.path.abspath, default=None,
                    help="the fork's binary (default $NEARBED_LIGGGHTS, else the build's)")
     p.add_argument("--cxxflags", default=None,
@@ -475,12 +476,10 @@ def parse_args(argv=None):
     p.add_argument("--workdir", type=os.path.abspath, help="keep inputs, logs and the settled bed here "
                                      "(default: a temporary directory, removed at the end)")
     p.add_argument("--output", type=os.path.abspath, help="also write the tables as Markdown to this file")
-    return p.parse_args(argv)
+    p.set_defaults(func=cmd_liggghts)
 
 
-def main(argv=None):
-    args = parse_args(argv)
-
+def cmd_liggghts(args):
     def say(msg):
         # flushed, so that progress shows when the output is piped
         print(msg, flush=True)
@@ -552,10 +551,3 @@ def main(argv=None):
     finally:
         if not keep:
             shutil.rmtree(workdir, ignore_errors=True)
-
-
-if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except environment.NotFoundError as err:
-        sys.exit(f"bench_liggghts: {err}")

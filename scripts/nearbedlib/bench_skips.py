@@ -18,23 +18,21 @@ steps (the solver's record), and the transport rate q = sum(V_p u_p) / (Lx Ly) o
 the frames of the second half of the run. The speed-up is the reference's time over the run's;
 the change of q is relative to the reference's q. Runs are interleaved over --rounds.
 
-    /usr/bin/python3 scripts/bench_skips.py                           # docs/benchmarks.md
-    /usr/bin/python3 scripts/bench_skips.py --end 0.02 --np 1 --switches static   # smoke
+    /usr/bin/python3 scripts/nearbed bench skips                           # docs/benchmarks.md
+    /usr/bin/python3 scripts/nearbed bench skips --end 0.02 --np 1 --switches static   # smoke
 """
 import argparse
 import math
 import os
 import re
-import sys
 import tempfile
 import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from nearbedlib import coupled_case as cc  # noqa: E402
-from nearbedlib import bedload_runs  # noqa: E402
-from nearbedlib.lammps_dump import read_dump  # noqa: E402
+from . import bedload_runs
+from . import coupled_case as cc
+from .lammps_dump import read_dump
 
 SWITCHES = ("static", "inputs", "buried", "hcut", "adaptive")
 
@@ -108,25 +106,7 @@ def run(case, args):
                 inputs=sent[0].strip() if sent else "")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--end", type=float, default=1.0, help="simulated time per run [s] (1)")
-    ap.add_argument("--np", type=int, default=1, dest="nprocs", help="ranks per run (1)")
-    ap.add_argument("--theta", type=float, default=0.3, help="Shields number (0.3)")
-    ap.add_argument("--model", default="A2", help="drag law (A2)")
-    ap.add_argument("--switches", nargs="+", default=list(SWITCHES), choices=SWITCHES,
-                    help="the switches measured (all)")
-    ap.add_argument("--buried", nargs=3, default=["1", "1e-3", "10"],
-                    metavar=("DEPTH", "SPEED", "EVERY"), help="keyword buried (1 1e-3 10)")
-    ap.add_argument("--hcut", type=float, default=5.0, help="keyword hcut (5)")
-    ap.add_argument("--adaptive", default="maxRelaxation 1; maxParticleCourant 0.5; "
-                    "maxFluidCourant 1; maxDeltaT 1e-3;",
-                    help="the adaptiveCoeffs entries of switch adaptive (the documented limits "
-                    "of the checks, at most 100 DEM steps)")
-    ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds (1)")
-    ap.add_argument("--keep", help="run the cases here instead of a temporary directory")
-    args = ap.parse_args()
-
+def cmd_skips(args):
     configs = [("reference", ())] + [(s, (s,)) for s in args.switches]
     if len(args.switches) > 1:
         configs.append(("all", tuple(args.switches)))
@@ -161,7 +141,28 @@ def main():
               f"{(ref['dem'] + ref['coupling']) / (d + c):.3f} | {n:.0f} | {q:.4e} | "
               f"{100 * dq:+.2f} % | "
               f"momentum {closure:.0e}, volume {volume:.0e} |")
+    return 0
 
 
-if __name__ == "__main__":
-    main()
+def add_subcommand(benches):
+    """`nearbed bench skips`, a parser of the `bench` group."""
+    p = benches.add_parser("skips", help="the bedload case with each skip switch on and off: "
+                                         "speed-up and change of the transport rate",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--end", type=float, default=1.0, help="simulated time per run [s] (1)")
+    p.add_argument("--np", type=int, default=1, dest="nprocs", help="ranks per run (1)")
+    p.add_argument("--theta", type=float, default=0.3, help="Shields number (0.3)")
+    p.add_argument("--model", default="A2", help="drag law (A2)")
+    p.add_argument("--switches", nargs="+", default=list(SWITCHES), choices=SWITCHES,
+                   help="the switches measured (all)")
+    p.add_argument("--buried", nargs=3, default=["1", "1e-3", "10"],
+                   metavar=("DEPTH", "SPEED", "EVERY"), help="keyword buried (1 1e-3 10)")
+    p.add_argument("--hcut", type=float, default=5.0, help="keyword hcut (5)")
+    p.add_argument("--adaptive", default="maxRelaxation 1; maxParticleCourant 0.5; "
+                   "maxFluidCourant 1; maxDeltaT 1e-3;",
+                   help="the adaptiveCoeffs entries of switch adaptive (the documented limits "
+                   "of the checks, at most 100 DEM steps)")
+    p.add_argument("--rounds", type=int, default=1, help="interleaved rounds (1)")
+    p.add_argument("--keep", help="run the cases here instead of a temporary directory")
+    p.set_defaults(func=cmd_skips)

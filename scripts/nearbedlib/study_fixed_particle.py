@@ -10,8 +10,8 @@ velocity: the horizontal mean of the fluid at height h over the cells far from t
 Re_p = u(h) D / nu as in the reference. Per model and cell size the table gives A and its
 error against the reference.
 
-    /usr/bin/python3 scripts/study_fixed_particle.py               # writes data/cfddem_fixed_particle.csv
-    /usr/bin/python3 scripts/study_fixed_particle.py --cells 7 --models A2 --points 1:0.1
+    /usr/bin/python3 scripts/nearbed study fixed-particle       # writes data/cfddem_fixed_particle.csv
+    /usr/bin/python3 scripts/nearbed study fixed-particle --cells 7 --models A2 --points 1:0.1
 """
 import argparse
 import csv
@@ -22,10 +22,9 @@ import tempfile
 
 import numpy as np
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import coupled_case as cc
-from nearbedlib import environment
-from nearbedlib.lammps_dump import read_dump
+from . import coupled_case as cc
+from . import environment
+from .lammps_dump import read_dump
 
 D, NU, RHO_F, RHO_P = 1e-3, 1e-4, 1000.0, 2500.0
 H, LX, LY = 10 * D, 30 * D, 15 * D
@@ -102,17 +101,7 @@ def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divid
             "clock_first_s": float(clock[0][1])}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--cells", type=int, nargs="+", default=[7, 3],
-                    help="cells over the depth H = 10 D (default 7 3: cells of 1.43 D and 3.33 D)")
-    ap.add_argument("--models", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
-    ap.add_argument("--points", nargs="+", default=None, metavar="H:RE",
-                    help="h/D:Re_p points (default: h/D 0.52 1 2.5 5 at Re_p 0.1 1 10)")
-    ap.add_argument("--out", default=str(environment.DATA / "cfddem_fixed_particle.csv"),
-                    help="CSV written (default data/cfddem_fixed_particle.csv)")
-    ap.add_argument("--keep", help="write the cases here instead of a temporary directory")
-    args = ap.parse_args()
+def cmd_fixed_particle(args):
     ref = reference()
     points = ([tuple(float(v) for v in p.split(":")) for p in args.points] if args.points else
               [(hd, re) for re in (0.1, 1, 10) for hd in (0.52, 1, 2.5, 5)])
@@ -132,12 +121,26 @@ def main():
     with open(args.out, "w", newline="") as f:
         f.write("# CFD-DEM drag of a fixed sphere near the bed against data/resolved_sphere.csv; "
                 "A = F_x/(3 pi mu D u(h)), u(h) the undisturbed mean at height h. "
-                "Regenerate: scripts/study_fixed_particle.py\n")
+                "Regenerate: nearbed study fixed-particle\n")
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     print(f"wrote {args.out}")
+    return 0
 
 
-if __name__ == "__main__":
-    main()
+def add_subcommand(studies):
+    """`nearbed study fixed-particle`, a parser of the `study` group."""
+    p = studies.add_parser("fixed-particle", help="the coupled drag on a fixed sphere near the bed "
+                                                  "against the resolved reference",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--cells", type=int, nargs="+", default=[7, 3],
+                   help="cells over the depth H = 10 D (default 7 3: cells of 1.43 D and 3.33 D)")
+    p.add_argument("--models", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
+    p.add_argument("--points", nargs="+", default=None, metavar="H:RE",
+                   help="h/D:Re_p points (default: h/D 0.52 1 2.5 5 at Re_p 0.1 1 10)")
+    p.add_argument("--out", default=str(environment.DATA / "cfddem_fixed_particle.csv"),
+                   help="CSV written (default data/cfddem_fixed_particle.csv)")
+    p.add_argument("--keep", help="write the cases here instead of a temporary directory")
+    p.set_defaults(func=cmd_fixed_particle)

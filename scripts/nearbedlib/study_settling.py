@@ -4,11 +4,11 @@ with and without the self-induced velocity correction (selfInducedVelocity).
 A glass sphere (D = 1 mm, rho_p = 2500) in a viscous liquid (rho_f = 1000, nu = 1e-4; Re = 0.08)
 falls from rest in a box periodic in x and y, between walls 60 D apart; U/U_t is its velocity
 averaged over 0.2 to 0.5 s over the terminal velocity of (rho_p - rho_f) V g = 3 pi mu D A U
-(Cheng 2009). Two box widths put the sphere at two positions within its cells (the error depends
-on where in a cell the sphere is).
+(Cheng 2009: the law of model `standard`, drag_law.cheng_g). Two box widths put the sphere at two
+positions within its cells (the error depends on where in a cell the sphere is).
 
-    /usr/bin/python3 scripts/study_settling.py                 # 1.5, 3, 5 D; about 4 min
-    /usr/bin/python3 scripts/study_settling.py --cells 3 5 --widths 30
+    /usr/bin/python3 scripts/nearbed study settling                 # 1.5, 3, 5 D; about 4 min
+    /usr/bin/python3 scripts/nearbed study settling --cells 3 5 --widths 30
 """
 import argparse
 import math
@@ -17,22 +17,18 @@ import tempfile
 
 import numpy as np
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import coupled_case as cc
-from nearbedlib.lammps_dump import read_dump
+from . import coupled_case as cc
+from . import drag_law
+from .lammps_dump import read_dump
 
 D, RHO_P, RHO_F, NU, G = 1e-3, 2500.0, 1000.0, 1e-4, 9.81
-
-
-def cheng(re):
-    return (1 + 0.27 * re) ** 0.43 + 0.47 * (re / 24) * (1 - math.exp(-0.04 * re ** 0.38))
 
 
 def terminal_velocity():
     u = (RHO_P - RHO_F) * G * D * D / (18 * RHO_F * NU)
     for _ in range(50):
         u = ((RHO_P - RHO_F) * math.pi / 6 * D ** 3 * G
-             / (3 * math.pi * RHO_F * NU * D * cheng(u * D / NU)))
+             / (3 * math.pi * RHO_F * NU * D * float(drag_law.cheng_g(u * D / NU))))
     return u
 
 
@@ -53,14 +49,7 @@ def settle(root, cell, width, self_induced):
     return v.mean(), v.min(), v.max()
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--cells", type=float, nargs="+", default=[1.5, 3, 5],
-                    help="cell sizes in diameters (1.5 3 5)")
-    ap.add_argument("--widths", type=float, nargs="+", default=[30, 60],
-                    help="box widths in diameters (30 60)")
-    ap.add_argument("--keep", help="write the cases here instead of a temporary directory")
-    args = ap.parse_args()
+def cmd_settling(args):
     root = args.keep or tempfile.mkdtemp(prefix="nearbed_settling_")
     print(f"U_t = {terminal_velocity():.6g} m/s; cases in {root}")
     print("cells [D]  width [D]   U/U_t uncorrected (min-max)   U/U_t stokeslet (min-max)")
@@ -72,7 +61,18 @@ def main():
             fixed = settle(root, cell, width, "stokeslet")
             print(f"{cell:8g} {width:10g}   {raw[0]:.4f} ({raw[1]:.3f}-{raw[2]:.3f})"
                   f"         {fixed[0]:.4f} ({fixed[1]:.3f}-{fixed[2]:.3f})", flush=True)
+    return 0
 
 
-if __name__ == "__main__":
-    main()
+def add_subcommand(studies):
+    """`nearbed study settling`, a parser of the `study` group."""
+    p = studies.add_parser("settling", help="a settling sphere over the cell size, with and "
+                                            "without the self-induced velocity correction",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--cells", type=float, nargs="+", default=[1.5, 3, 5],
+                   help="cell sizes in diameters (1.5 3 5)")
+    p.add_argument("--widths", type=float, nargs="+", default=[30, 60],
+                   help="box widths in diameters (30 60)")
+    p.add_argument("--keep", help="write the cases here instead of a temporary directory")
+    p.set_defaults(func=cmd_settling)

@@ -11,25 +11,23 @@ are not in it), which the fluid passes to the grains through their pressure-grad
 
 the two equal because dp/dx sums to zero over a mesh periodic along x.
 
-This script evaluates it from the written fields (p, voidfraction) of the case's single-block
+This study evaluates it from the written fields (p, voidfraction) of the case's single-block
 mesh, periodic along the flow, where OpenFOAM's Gauss linear gradient of a cell field is the
 central difference (p[i+1] - p[i-1]) / (2 dx); the mean over the write times from the steady
 start of transport.json, with its standard error between write times, against the difference of
 the two figures (docs/transport.md).
 
-    /usr/bin/python3 scripts/study_pressure_force.py path/to/cases/bedload   # after its Allrun
+    /usr/bin/python3 scripts/nearbed study pressure-force path/to/cases/bedload   # after its Allrun
 """
 import argparse
 import json
 import math
 import os
 import re
-import sys
 
 import numpy as np
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import foam_case
+from . import foam_case
 
 
 def pressure_force_per_area(p, eps, shape, lengths, rho_f):
@@ -52,7 +50,7 @@ def case_mesh(cfd):
     def number(path, name):
         m = re.search(rf"^\s*{name}\s+([-+0-9.eE]+)\s*;", open(path).read(), re.M)
         if not m:
-            raise SystemExit(f"study_pressure_force: no '{name}' in {path}")
+            raise SystemExit(f"nearbed study pressure-force: no '{name}' in {path}")
         return float(m.group(1))
     run = os.path.join(cfd, "constant", "runParameters")
     mesh = os.path.join(cfd, "system", "blockMeshDict")
@@ -60,14 +58,12 @@ def case_mesh(cfd):
     return shape, tuple(number(mesh, n) for n in ("Lx", "Ly", "H"))
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("case", help="a bedload case after its run (transport.json written)")
-    args = ap.parse_args(argv)
+def cmd_pressure_force(args):
     case = os.path.abspath(args.case)
     summary_path = os.path.join(case, "transport.json")
     if not os.path.isfile(summary_path):
-        raise SystemExit(f"study_pressure_force: no {summary_path}: run the case's Allrun first")
+        raise SystemExit(f"nearbed study pressure-force: no {summary_path}: run the case's "
+                         "Allrun first")
     with open(summary_path) as f:
         s = json.load(f)
     cfd = os.path.join(case, "CFD")
@@ -77,7 +73,8 @@ def main(argv=None):
                    if re.fullmatch(r"[0-9.eE+-]+", d) and float(d) >= s["averaged_from_s"]
                    and os.path.isfile(os.path.join(cfd, d, "p")))
     if not times:
-        raise SystemExit(f"study_pressure_force: no written p after t = {s['averaged_from_s']} s")
+        raise SystemExit(f"nearbed study pressure-force: no written p after "
+                         f"t = {s['averaged_from_s']} s")
     forces = [pressure_force_per_area(foam_case.read_internal_field(os.path.join(cfd, d, "p")),
                                       foam_case.read_internal_field(
                                           os.path.join(cfd, d, "voidfraction")),
@@ -93,5 +90,11 @@ def main(argv=None):
     return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def add_subcommand(studies):
+    """`nearbed study pressure-force`, a parser of the `study` group."""
+    p = studies.add_parser("pressure-force", help="the fluctuating pressure's force on the grains "
+                                                  "of a coupled bedload run",
+                           description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("case", help="a bedload case after its run (transport.json written)")
+    p.set_defaults(func=cmd_pressure_force)

@@ -8,8 +8,8 @@ paired ratios, so both are measured under the same machine load.  Cost is the
 master's ExecutionTime between the first and the last `--steps` time steps (start-up and
 the first step excluded), reported as cells x steps per second per core.
 
-    /usr/bin/python3 scripts/bench_foam.py                 # default grids, 1 and 2 ranks
-    /usr/bin/python3 scripts/bench_foam.py --nz 8 16 --nprocs 1
+    /usr/bin/python3 scripts/nearbed bench foam                 # default grids, 1 and 2 ranks
+    /usr/bin/python3 scripts/nearbed bench foam --nz 8 16 --nprocs 1
 """
 
 import argparse
@@ -18,9 +18,8 @@ import re
 import tempfile
 from pathlib import Path
 
-# scripts/ is on sys.path when this file runs as a script
-from nearbedlib import environment, foam_case as fc
-from nearbedlib.channel import half_poiseuille
+from . import foam_case as fc
+from .channel import half_poiseuille
 
 # Linear solvers of a production run (the test cases solve to 1e-12 instead)
 BENCH_FV_SOLUTION = """FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
@@ -90,23 +89,7 @@ def measure(root, nz, nprocs, steps, repeats, courant):
     return cases["nearbedFoam"][1], best, ratios[len(ratios) // 2]
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--nz", type=int, nargs="+", default=[8, 16, 24, 32],
-                        help="cells over the depth (mesh 2nz x nz x nz)")
-    parser.add_argument("--nprocs", type=int, nargs="+", default=[1, 2],
-                        help="MPI ranks")
-    parser.add_argument("--cell-steps", type=float, default=2e6,
-                        help="cells x time steps per run (sets the number of steps; the"
-                        " ExecutionTime clock ticks at 0.01 s)")
-    parser.add_argument("--repeats", type=int, default=5,
-                        help="pairs of runs; best rates and the median paired ratio are kept")
-    parser.add_argument("--courant", type=float, default=0.5,
-                        help="Courant number of the surface velocity")
-    parser.add_argument("--workdir", type=os.path.abspath,
-                        help="where to build the cases (default: a temp dir)")
-    args = parser.parse_args(argv)
-
+def cmd_foam(args):
     print("| cells | ranks | nearbedFoam cells/s/core | pimpleFoam cells/s/core |"
           " cost ratio nearbedFoam/pimpleFoam (median of pairs) |")
     print("|---:|---:|---:|---:|---:|")
@@ -122,8 +105,23 @@ def main(argv=None):
     return 0
 
 
-if __name__ == "__main__":
-    try:
-        raise SystemExit(main())
-    except environment.NotFoundError as err:
-        raise SystemExit(f"bench_foam: {err}")
+def add_subcommand(benches):
+    """`nearbed bench foam`, a parser of the `bench` group."""
+    parser = benches.add_parser("foam", help="cost of nearbedFoam against pimpleFoam on the "
+                                             "open-channel case",
+                                description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--nz", type=int, nargs="+", default=[8, 16, 24, 32],
+                        help="cells over the depth (mesh 2nz x nz x nz)")
+    parser.add_argument("--nprocs", type=int, nargs="+", default=[1, 2],
+                        help="MPI ranks")
+    parser.add_argument("--cell-steps", type=float, default=2e6,
+                        help="cells x time steps per run (sets the number of steps; the"
+                        " ExecutionTime clock ticks at 0.01 s)")
+    parser.add_argument("--repeats", type=int, default=5,
+                        help="pairs of runs; best rates and the median paired ratio are kept")
+    parser.add_argument("--courant", type=float, default=0.5,
+                        help="Courant number of the surface velocity")
+    parser.add_argument("--workdir", type=os.path.abspath,
+                        help="where to build the cases (default: a temp dir)")
+    parser.set_defaults(func=cmd_foam)
