@@ -15,6 +15,7 @@ import pytest
 
 from nearbedlib import coupled_case as cc
 from nearbedlib.lammps_dump import read_dump
+from oracles import cheng_g
 
 D, RHO_P, RHO_F, NU, G = 1e-3, 2500.0, 1000.0, 1e-4, 9.81
 BOX = (0.01, 0.005, 0.01)
@@ -90,7 +91,7 @@ def test_tracer_in_the_channel(tmp_path, scheme):
     cc.run(case)
     _, last = read_dump(case + "/DEM/dump.forces")[-1]
     re = u(z_p) * d / NU
-    a = (1 + 0.27 * re) ** 0.43 + 0.47 * (re / 24) * (1 - math.exp(-0.04 * re ** 0.38))
+    a = cheng_g(re)
     analytic = 3 * math.pi * RHO_F * NU * d * a * u(z_p)
     err = (last["f_drag[1]"][0] - analytic) / analytic
     # interpolation error of the profile: linear interpolation of a parabola over cells of

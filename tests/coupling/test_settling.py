@@ -15,19 +15,16 @@ import pytest
 
 from nearbedlib import coupled_case as cc
 from nearbedlib.lammps_dump import read_dump
+from oracles import cheng_g
 
 D, RHO_P, RHO_F, NU, G = 1e-3, 2500.0, 1000.0, 1e-4, 9.81
-
-
-def cheng(re):
-    return (1 + 0.27 * re) ** 0.43 + 0.47 * (re / 24) * (1 - math.exp(-0.04 * re ** 0.38))
 
 
 def terminal_velocity():
     """Fixed point of the force balance (Re = 0.08 here: converges in a few iterations)."""
     u = (RHO_P - RHO_F) * G * D * D / (18 * RHO_F * NU)
     for _ in range(50):
-        u = (RHO_P - RHO_F) * math.pi / 6 * D ** 3 * G / (3 * math.pi * RHO_F * NU * D * cheng(u * D / NU))
+        u = (RHO_P - RHO_F) * math.pi / 6 * D ** 3 * G / (3 * math.pi * RHO_F * NU * D * cheng_g(u * D / NU))
     return u
 
 

@@ -1,12 +1,12 @@
 """Spheres held at h/D = 0.5, 0.75, 1, 2, 5 in the laminar open channel (fluid channel, bed plane):
 the fix's force is F = 3 pi mu D u(h) A(h/D, Re_p) with u(h) = UMAX (2q - q^2), q = (z - Z0)/H,
-to 1e-10 relative, with A from Xie et al. (2023) typed independently in reference_laws.py."""
+to 1e-10 relative, with A from Xie et al. (2023) typed independently in tests/oracles.py."""
 import math
 
 import pytest
 
 import liggghts_case as lc
-from reference_laws import a1, a2
+from oracles import a1, a2
 
 RHO_F, NU, D = 1000.0, 1e-6, 1e-3
 HEIGHTS = [0.5, 0.75, 1.0, 2.0, 5.0]

@@ -1,6 +1,6 @@
 """fluid coupled / bed coupled read the per-atom properties that the coupling writes; here the
 input script sets them (fix property/atom, set ... property/atom), and the force must follow the
-closed forms of the laws (reference_laws.py, typed from the papers). The pressure-gradient force
+closed forms of the laws (tests/oracles.py, typed from the papers). The pressure-gradient force
 nearbed_fpg is added as given and kept out of the drag impulse. A non-finite or out-of-range input
 stops the run naming the atom and the value (on whichever rank owns it); the clips the laws make
 (h/D to contact, eps to eps_min) are counted and reported at the end of each run."""
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import liggghts_case as lc
-from reference_laws import a2, bisect, cheng_g
+from oracles import a2, bisect, cheng_g
 
 RHO_F, NU, D = 1000.0, 1e-6, 1e-3
 COLS = ["id", "z", "f_drag[1]", "f_drag[2]", "f_drag[3]", "f_drag[4]", "f_drag[5]", "f_drag[6]"]

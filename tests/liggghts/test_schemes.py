@@ -8,7 +8,7 @@ the particle's other force F_o (here the submerged weight, or the weight and nea
 - exponential: the drag whose kicks give the exact solution of m dv/dt = c (u_f - v) + F_o over
   each step, v -> v_inf + (v - v_inf) exp(-h), v_inf = u_f + tau F_o/m; the setup kicks half a
   step. References: Stokes' settling velocity and relaxation (Stokes 1851), the root of the
-  force balance with Cheng's (2009) law (reference_laws.py, as test_settling.py), the fix's
+  force balance with Cheng's (2009) law (tests/oracles.py, as test_settling.py), the fix's
   channel profile u = UMAX (2q - q^2).
 - frozen: the drag of a run's start held over its N steps: one explicit update over N dt.
 - every scheme: the impulse is the drag momentum received, m (v - v0) = impulse + F_o t.
@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import liggghts_case as lc
-from reference_laws import a2, cheng_g
+from oracles import a2, cheng_g
 from test_settling import diameter_for, terminal_velocity
 
 RHO_F, NU, RHO_P, G = 1000.0, 1e-6, 2650.0, 9.81

@@ -7,7 +7,7 @@ import math
 import pytest
 
 import liggghts_case as lc
-from reference_laws import bisect, cheng_g
+from oracles import bisect, cheng_g
 
 RHO_F, NU, RHO_P, G = 1000.0, 1e-6, 2650.0, 9.81
 

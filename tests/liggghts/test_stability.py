@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import liggghts_case as lc
-from reference_laws import cheng_g
+from oracles import cheng_g
 
 RHO_F, NU, D, RHO_P = 1000.0, 1e-6, 1e-3, 2650.0
 MU = RHO_F * NU

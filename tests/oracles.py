@@ -1,5 +1,6 @@
-"""Drag laws typed again from the papers, independently of liggghts_src/nearbed_drag_law.h, as the
-oracle of the LIGGGHTS run tests."""
+"""Drag laws typed again from the papers, independently of liggghts_src/nearbed_drag_law.h and of
+scripts/nearbedlib (it imports neither), as the oracle of the tests that check the laws' results.
+Each test folder's conftest.py puts tests/ on sys.path: `from oracles import cheng_g`."""
 import math
 
 # Cheng (2009) Powder Technol. 189:395, eq. (11), as the correction to Stokes drag.

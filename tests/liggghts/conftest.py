@@ -1,0 +1,5 @@
+"""Make the oracles (tests/oracles.py) importable for the LIGGGHTS run tests."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
