@@ -37,7 +37,6 @@ are made from the ledger (`--report` makes them without running).
     scripts/nearbed bench accuracy --report                      # table and plot only
     scripts/nearbed bench accuracy --quick --out-dir /tmp/x      # smoke test (a minute)
 """
-import argparse
 import csv
 import math
 import os
@@ -751,14 +750,8 @@ def cmd_accuracy(args):
     return 1 if not args.report and failures else 0
 
 
-def add_subcommand(benches):
-    """`nearbed bench accuracy`, a parser of the `bench` group."""
-    add_arguments(benches.add_parser(
-        "accuracy", help="run time against error of the bedload case and a fixed sphere",
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter))
-
-
 def add_arguments(p):
+    """The options of `nearbed bench accuracy`."""
     p.add_argument("--part", choices=("both", "bedload", "fixed"), default="both",
                    help="the bedload case, the fixed sphere or both (default)")
     p.add_argument("--only", nargs="+", metavar="LABEL",

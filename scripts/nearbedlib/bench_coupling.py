@@ -16,7 +16,6 @@ instead of the coupled inputs).
 
 Wall times on a shared 2-core machine: compare the ratios measured in one run.
 """
-import argparse
 import os
 import re
 import subprocess
@@ -138,11 +137,8 @@ def cmd_coupling(args):
     return 0
 
 
-def add_subcommand(benches):
-    """`nearbed bench coupling`, a parser of the `bench` group."""
-    p = benches.add_parser("coupling", help="cost of the coupling on a repeated bed, 1 and 2 ranks",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed bench coupling`."""
     p.add_argument("--repeat", type=int, nargs=2, default=[6, 4], metavar=("RX", "RY"),
                    help="the saved bed repeated RX x RY times (default 6 4: 23 112 grains)")
     p.add_argument("--steps", type=int, default=30, help="coupling steps per run (30)")

@@ -12,7 +12,6 @@ the first step excluded), reported as cells x steps per second per core.
     /usr/bin/python3 scripts/nearbed bench foam --nz 8 16 --nprocs 1
 """
 
-import argparse
 import os
 import re
 import tempfile
@@ -105,12 +104,8 @@ def cmd_foam(args):
     return 0
 
 
-def add_subcommand(benches):
-    """`nearbed bench foam`, a parser of the `bench` group."""
-    parser = benches.add_parser("foam", help="cost of nearbedFoam against pimpleFoam on the "
-                                             "open-channel case",
-                                description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(parser):
+    """The options of `nearbed bench foam`."""
     parser.add_argument("--nz", type=int, nargs="+", default=[8, 16, 24, 32],
                         help="cells over the depth (mesh 2nz x nz x nz)")
     parser.add_argument("--nprocs", type=int, nargs="+", default=[1, 2],

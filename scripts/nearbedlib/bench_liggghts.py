@@ -21,7 +21,6 @@ build's):
     /usr/bin/python3 scripts/nearbed bench liggghts --decompose
 """
 
-import argparse
 import math
 import os
 import platform
@@ -440,12 +439,8 @@ def markdown(law, dem, info):
     return "\n".join(out)
 
 
-def add_subcommand(benches):
-    """`nearbed bench liggghts`, a parser of the `bench` group."""
-    p = benches.add_parser("liggghts", help="cost of the drag laws and of fix nearbed/drag in a "
-                                            "DEM bed",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed bench liggghts`."""
     p.add_argument("--liggghts", type=os.path.abspath, default=None,
                    help="the fork's binary (default $NEARBED_LIGGGHTS, else the build's)")
     p.add_argument("--cxxflags", default=None,

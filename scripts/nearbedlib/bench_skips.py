@@ -21,7 +21,6 @@ the change of q is relative to the reference's q. Runs are interleaved over --ro
     /usr/bin/python3 scripts/nearbed bench skips                           # docs/benchmarks.md
     /usr/bin/python3 scripts/nearbed bench skips --end 0.02 --np 1 --switches static   # smoke
 """
-import argparse
 import math
 import os
 import re
@@ -144,12 +143,8 @@ def cmd_skips(args):
     return 0
 
 
-def add_subcommand(benches):
-    """`nearbed bench skips`, a parser of the `bench` group."""
-    p = benches.add_parser("skips", help="the bedload case with each skip switch on and off: "
-                                         "speed-up and change of the transport rate",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed bench skips`."""
     p.add_argument("--end", type=float, default=1.0, help="simulated time per run [s] (1)")
     p.add_argument("--np", type=int, default=1, dest="nprocs", help="ranks per run (1)")
     p.add_argument("--theta", type=float, default=0.3, help="Shields number (0.3)")

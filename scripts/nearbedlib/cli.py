@@ -102,6 +102,28 @@ def cmd_env(args):
     return 0
 
 
+# The benchmarks, the studies and the sweep: (group, name, module, help). The module's docstring is
+# the command's --help; its add_arguments(parser) adds the options and the function it runs.
+DOCUMENTED_COMMANDS = (
+    ("bench", "accuracy", bench_accuracy,
+     "run time against error of the bedload case and a fixed sphere"),
+    ("bench", "liggghts", bench_liggghts,
+     "cost of the drag laws and of fix nearbed/drag in a DEM bed"),
+    ("bench", "foam", bench_foam, "cost of nearbedFoam against pimpleFoam on the open-channel case"),
+    ("bench", "coupling", bench_coupling, "cost of the coupling on a repeated bed, 1 and 2 ranks"),
+    ("bench", "skips", bench_skips, "the bedload case with each skip switch on and off: speed-up "
+                                    "and change of the transport rate"),
+    ("study", "settling", study_settling, "a settling sphere over the cell size, with and without "
+                                          "the self-induced velocity correction"),
+    ("study", "fixed-particle", study_fixed_particle,
+     "the coupled drag on a fixed sphere near the bed against the resolved reference"),
+    ("study", "pressure-force", study_pressure_force,
+     "the fluctuating pressure's force on the grains of a coupled bedload run"),
+    (None, "sweep", sweep_bedload,
+     "the Shields sweep of the coupled bedload case (data/bedload_sweep.csv)"),
+)
+
+
 def command_words(args):
     """The command and its subcommands as given ('transport', 'bench foam', 'resolved run')."""
     return " ".join(value for name, value in vars(args).items()
@@ -172,15 +194,15 @@ def main(argv):
     validate.add_subcommands(sub)
     bench = sub.add_parser("bench", help="benchmarks (docs/benchmarks.md)")
     benches = bench.add_subparsers(dest="bench_command", required=True)
-    for module in (bench_accuracy, bench_stability, bench_liggghts, bench_foam, bench_coupling,
-                   bench_skips):
-        module.add_subcommand(benches)
+    bench_stability.add_subcommand(benches)
     study = sub.add_parser("study", help="studies of the coupling (docs/coupling.md, "
                                          "docs/validation.md, docs/transport.md)")
     studies = study.add_subparsers(dest="study_command", required=True)
-    for module in (study_settling, study_fixed_particle, study_pressure_force):
-        module.add_subcommand(studies)
-    sweep_bedload.add_subcommand(sub)
+    groups = {"bench": benches, "study": studies, None: sub}
+    for group, name, module, text in DOCUMENTED_COMMANDS:
+        module.add_arguments(groups[group].add_parser(
+            name, help=text, description=module.__doc__,
+            formatter_class=argparse.RawDescriptionHelpFormatter))
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -13,7 +13,6 @@ error against the reference.
     /usr/bin/python3 scripts/nearbed study fixed-particle       # writes data/cfddem_fixed_particle.csv
     /usr/bin/python3 scripts/nearbed study fixed-particle --cells 7 --models A2 --points 1:0.1
 """
-import argparse
 import csv
 import math
 import os
@@ -129,12 +128,8 @@ def cmd_fixed_particle(args):
     return 0
 
 
-def add_subcommand(studies):
-    """`nearbed study fixed-particle`, a parser of the `study` group."""
-    p = studies.add_parser("fixed-particle", help="the coupled drag on a fixed sphere near the bed "
-                                                  "against the resolved reference",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed study fixed-particle`."""
     p.add_argument("--cells", type=int, nargs="+", default=[7, 3],
                    help="cells over the depth H = 10 D (default 7 3: cells of 1.43 D and 3.33 D)")
     p.add_argument("--models", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))

@@ -19,7 +19,6 @@ the two figures (docs/transport.md).
 
     /usr/bin/python3 scripts/nearbed study pressure-force path/to/cases/bedload   # after its Allrun
 """
-import argparse
 import json
 import math
 import os
@@ -90,11 +89,7 @@ def cmd_pressure_force(args):
     return 0
 
 
-def add_subcommand(studies):
-    """`nearbed study pressure-force`, a parser of the `study` group."""
-    p = studies.add_parser("pressure-force", help="the fluctuating pressure's force on the grains "
-                                                  "of a coupled bedload run",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed study pressure-force`."""
     p.add_argument("case", help="a bedload case after its run (transport.json written)")
     p.set_defaults(func=cmd_pressure_force)

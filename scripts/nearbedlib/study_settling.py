@@ -10,7 +10,6 @@ positions within its cells (the error depends on where in a cell the sphere is).
     /usr/bin/python3 scripts/nearbed study settling                 # 1.5, 3, 5 D; about 4 min
     /usr/bin/python3 scripts/nearbed study settling --cells 3 5 --widths 30
 """
-import argparse
 import math
 import os
 import tempfile
@@ -64,12 +63,8 @@ def cmd_settling(args):
     return 0
 
 
-def add_subcommand(studies):
-    """`nearbed study settling`, a parser of the `study` group."""
-    p = studies.add_parser("settling", help="a settling sphere over the cell size, with and "
-                                            "without the self-induced velocity correction",
-                           description=__doc__,
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed study settling`."""
     p.add_argument("--cells", type=float, nargs="+", default=[1.5, 3, 5],
                    help="cell sizes in diameters (1.5 3 5)")
     p.add_argument("--widths", type=float, nargs="+", default=[30, 60],

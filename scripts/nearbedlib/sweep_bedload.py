@@ -26,7 +26,6 @@ of one point q scatters by about +-9 %, several times one record's blocking erro
     /usr/bin/python3 scripts/nearbed sweep --np 1 --jobs 2 --end 10 --states 4   # error bars
     /usr/bin/python3 scripts/nearbed sweep --report    # table and data/bedload_sweep.png
 """
-import argparse
 import concurrent.futures
 import csv
 import json
@@ -381,11 +380,8 @@ def cmd_sweep(args):
     return 0
 
 
-def add_subcommand(sub):
-    """`nearbed sweep`, a parser of the top-level commands."""
-    p = sub.add_parser("sweep", help="the Shields sweep of the coupled bedload case "
-                                     "(data/bedload_sweep.csv)",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_arguments(p):
+    """The options of `nearbed sweep`."""
     p.add_argument("--models", nargs="+", default=None, help="only these models")
     p.add_argument("--thetas", type=float, nargs="+", default=None,
                    help="only these Shields numbers (rough bottom, open channel)")
