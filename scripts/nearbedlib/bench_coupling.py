@@ -12,7 +12,7 @@ same grains and steps (its Loop time; the fix then reads the analytic flow and a
 instead of the coupled inputs).
 
     /usr/bin/python3 scripts/nearbed bench coupling      # 23 112 grains, 1 and 2 ranks
-    /usr/bin/python3 scripts/nearbed bench coupling --repeat 2 1 --steps 10 --nprocs 1   # a quick look
+    /usr/bin/python3 scripts/nearbed bench coupling --repeat 2 1 --steps 10 --nprocs 1  # quick
 
 Wall times on a shared 2-core machine: compare the ratios measured in one run.
 """

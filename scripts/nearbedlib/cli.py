@@ -109,7 +109,8 @@ DOCUMENTED_COMMANDS = (
      "run time against error of the bedload case and a fixed sphere"),
     ("bench", "liggghts", bench_liggghts,
      "cost of the drag laws and of fix nearbed/drag in a DEM bed"),
-    ("bench", "foam", bench_foam, "cost of nearbedFoam against pimpleFoam on the open-channel case"),
+    ("bench", "foam", bench_foam,
+     "cost of nearbedFoam against pimpleFoam on the open-channel case"),
     ("bench", "coupling", bench_coupling, "cost of the coupling on a repeated bed, 1 and 2 ranks"),
     ("bench", "skips", bench_skips, "the bedload case with each skip switch on and off: speed-up "
                                     "and change of the transport rate"),

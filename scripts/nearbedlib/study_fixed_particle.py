@@ -10,7 +10,7 @@ velocity: the horizontal mean of the fluid at height h over the cells far from t
 Re_p = u(h) D / nu as in the reference. Per model and cell size the table gives A and its
 error against the reference.
 
-    /usr/bin/python3 scripts/nearbed study fixed-particle       # writes data/cfddem_fixed_particle.csv
+    /usr/bin/python3 scripts/nearbed study fixed-particle   # writes data/cfddem_fixed_particle.csv
     /usr/bin/python3 scripts/nearbed study fixed-particle --cells 7 --models A2 --points 1:0.1
 """
 import csv

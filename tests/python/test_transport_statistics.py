@@ -177,4 +177,5 @@ def test_the_report_gives_the_lower_bound_where_blocking_finds_no_plateau():
     st = ts.steady_state(tw, white, 0)
     res = bedload_case.Result("coupled", {}, tw, white, 0, True, float(white.mean()), st)
     res.summary = bedload_case._statistics_summary(res)
-    assert "q_uncertainty_min" not in res.summary and "at least" not in transport_report._averaging_line(res)
+    assert "q_uncertainty_min" not in res.summary \
+        and "at least" not in transport_report._averaging_line(res)
