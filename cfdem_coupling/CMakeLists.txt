@@ -141,6 +141,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"
   "${_coupling}/recordSegments/recordSegments.C"
   "${_coupling}/couplingDiagnostics/couplingDiagnostics.C"
+  "${_coupling}/couplingSettings/couplingSettings.C"
   "${_coupling}/nearbedCoupling/nearbedCoupling.C")
 set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/inputChecks"
@@ -151,6 +152,7 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/bedElevationModels" "${_coupling}/momentumSourceModels"
   "${_coupling}/nearbedCoupling" "${_coupling}/liggghtsLink" "${_coupling}/sparseExchange"
   "${_coupling}/recordSegments" "${_coupling}/fluidDrive" "${_coupling}/couplingDiagnostics"
+  "${_coupling}/couplingSettings"
   "${NEARBED_ROOT}/liggghts_src")
 
 nearbed_openfoam_app(nearbedFoam

@@ -24,16 +24,6 @@
 namespace
 {
 
-// Entries of couplingProperties (anything else is reported as unknown)
-const char* const kEntries[] =
-{
-    "demDirectory", "demScript", "demLog", "demScreen", "demProcessors",
-    "voidFraction", "centreCoeffs", "dividedCoeffs", "interpolation",
-    "pressureGradientForce", "bedElevation", "voidFractionCrossingCoeffs",
-    "momentumSource", "ddtVoidfraction", "smoothingLength", "checkInterval",
-    "frozenFluid", "selfInducedVelocity", "demVariables", "allInputs",
-    "staticParticles", "couplingInterval", "adaptiveCoeffs"
-};
 
 // Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md), shared with
 // fix nearbed/drag and Python
@@ -96,50 +86,10 @@ Foam::nearbedCoupling::nearbedCoupling
     fExplicit_(fExplicit),
     phi_(phi),
     voidfractionMin_(voidfractionMin),
-    dict_
-    (
-        IOobject
-        (
-            "couplingProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
-    ddtVoidfraction_(dict_.getOrDefault<Switch>("ddtVoidfraction", false)),
-    frozenFluid_(dict_.getOrDefault<Switch>("frozenFluid", false)),
+    settings_(mesh),
     selfCorrection_(false),
-    smoothingLength_
-    (
-        getChecked<scalar>
-        (
-            dict_, "smoothingLength", 0,
-            [](scalar v) { return v >= 0 && v < 100; },
-            "in [0, 100) (the smoothing length in largest particle "
-            "diameters; 0: off)"
-        )
-    ),
-    checkInterval_
-    (
-        getWhole
-        (
-            dict_, "checkInterval", 0, 0, labelMax,
-            "a whole number >= 0 (coupling steps between the printed "
-            "checks; 0: at write times)"
-        )
-    ),
-    allInputs_(dict_.getOrDefault<Switch>("allInputs", false)),
     staticCached_(false),
-    adaptive_(false),
-    limitRelaxation_(0),
-    limitParticleCourant_(0),
-    limitFluidCourant_(0),
-    maxDeltaT_(0),
-    maxIncrease_(0),
     nextDeltaT_(mesh.time().deltaTValue()),
-    writeAtTimes_(false),
-    writeInterval_(0),
     locator_(mesh),
     inputWidth_(0),
     velocityInput_(nullptr),
@@ -150,91 +100,10 @@ Foam::nearbedCoupling::nearbedCoupling
     dMax_(0),
     diag_(mesh.time())
 {
-    for (const entry& e : dict_)
-    {
-        bool known = false;
-        for (const char* k : kEntries) known = known || e.keyword() == k;
-        if (!known)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "unknown entry '" << e.keyword() << "' (valid entries: "
-                << "see docs/coupling.md)" << exit(FatalIOError);
-        }
-    }
-    if (runTime_.controlDict().getOrDefault<Switch>("adjustTimeStep", false))
-    {
-        FatalIOErrorInFunction(runTime_.controlDict())
-            << "adjustTimeStep yes: the coupled fluid time step must stay a "
-            << "fixed multiple of the DEM time step" << exit(FatalIOError);
-    }
-
     exchange_.reset(new particleExchange(mesh_, locator_));
     startDem();
 
-    {
-        const word interval
-        (
-            dict_.getOrDefault<word>("couplingInterval", "fixed")
-        );
-        if (interval != "fixed" && interval != "adaptive")
-        {
-            FatalIOErrorInFunction(dict_)
-                << "entry 'couplingInterval': expected fixed | adaptive, got "
-                << interval << exit(FatalIOError);
-        }
-        adaptive_ = interval == "adaptive";
-        if (!adaptive_ && dict_.found("adaptiveCoeffs"))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "entry 'adaptiveCoeffs' is for couplingInterval adaptive"
-                << exit(FatalIOError);
-        }
-        const dictionary& c = dict_.subOrEmptyDict("adaptiveCoeffs");
-        limitRelaxation_ = getChecked<scalar>
-        (
-            c, "maxRelaxation", 0.5, isPositiveFinite,
-            "finite and > 0 (the largest relaxation number dt_f/tau_p)"
-        );
-        limitParticleCourant_ = getChecked<scalar>
-        (
-            c, "maxParticleCourant", 0.3, isPositiveFinite,
-            "finite and > 0 (the largest particle Courant number)"
-        );
-        limitFluidCourant_ = getChecked<scalar>
-        (
-            c, "maxFluidCourant", 0.5, isPositiveFinite,
-            "finite and > 0 (the largest fluid Courant number)"
-        );
-        maxDeltaT_ = getChecked<scalar>
-        (
-            c, "maxDeltaT", 100*dem_->timeStep(), isPositiveFinite,
-            "finite and > 0 (the largest coupling step [s])"
-        );
-        maxIncrease_ = getChecked<scalar>
-        (
-            c, "maxIncrease", 1.2,
-            [](scalar v) { return std::isfinite(v) && v >= 1; },
-            "finite and >= 1 (the largest growth of the step from one "
-            "step to the next)"
-        );
-        const word writeControl
-        (
-            runTime_.controlDict().getOrDefault<word>("writeControl", "timeStep")
-        );
-        writeAtTimes_ =
-            writeControl == "runTime" || writeControl == "adjustableRunTime";
-        if (writeAtTimes_)
-        {
-            writeInterval_ = runTime_.controlDict().get<scalar>("writeInterval");
-        }
-        if (adaptive_ && maxDeltaT_ < dem_->timeStep()*(1 - 1e-9))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "entry 'adaptiveCoeffs' maxDeltaT " << g6(maxDeltaT_).c_str()
-                << " is below the DEM time step " << g6(dem_->timeStep()).c_str()
-                << exit(FatalIOError);
-        }
-    }
+    settings_.readInterval(dem_->timeStep());
 
     // The drive and the DEM's gravity must agree
     vector g(Zero);
@@ -284,17 +153,17 @@ Foam::nearbedCoupling::nearbedCoupling
     const bool bedOfParticles = fix_.bedSource == "particles";
     const word statics
     (
-        dict_.getOrDefault<word>("staticParticles", "exchanged")
+        settings_.dict().getOrDefault<word>("staticParticles", "exchanged")
     );
     if (statics != "exchanged" && statics != "cached")
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(settings_.dict())
             << "entry 'staticParticles': expected exchanged | cached, got "
             << statics << exit(FatalIOError);
     }
     if (statics == "cached" && bedOfParticles)
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(settings_.dict())
             << "entry 'staticParticles' cached: fix " << fix_.id.c_str()
             << " estimates the bed from the particles ('bed particles'), "
             << "which the fluid side cannot evaluate: use staticParticles "
@@ -302,48 +171,48 @@ Foam::nearbedCoupling::nearbedCoupling
     }
     staticCached_ = statics == "cached";
 
-    voidFraction_ = voidFractionModel::New(dict_, locator_, exchange_());
+    voidFraction_ = voidFractionModel::New(settings_.dict(), locator_, exchange_());
     solid_.reset
     (
         new solidVolume
         (
             mesh_, locator_, voidFraction_(), exchange_(), voidfractionMin_,
-            smoothingLength_, ddtVoidfraction_
+            settings_.smoothingLength, settings_.ddtVoidfraction
         )
     );
     selectInputs(g, drive);
-    source_ = momentumSourceModel::New(dict_, Ksl_, Us_, fExplicit_, fix_.rhoFluid);
+    source_ = momentumSourceModel::New(settings_.dict(), Ksl_, Us_, fExplicit_, fix_.rhoFluid);
 
     // Settings, once
     Info<< nl << "CFD-DEM coupling (constant/couplingProperties)" << nl
-        << "    DEM                  " << demDirectory()/dict_.getOrDefault<fileName>("demScript", "in.liggghts")
+        << "    DEM                  " << settings_.demDirectory()/settings_.dict().getOrDefault<fileName>("demScript", "in.liggghts")
         << ", fix " << fix_.id.c_str() << " model " << fix_.model.c_str()
         << ", rho_f " << fix_.rhoFluid << ", nu " << fix_.nu << nl
         << "    steps                dt_f " << runTime_.deltaTValue()
         << " = " << demSteps_ << " DEM steps of " << dem_->timeStep();
-    if (adaptive_)
+    if (settings_.adaptive)
     {
-        Info<< ", adaptive: relaxation <= " << limitRelaxation_
-            << ", particle Courant <= " << limitParticleCourant_
-            << ", fluid Courant <= " << limitFluidCourant_ << ", dt_f <= "
-            << maxDeltaT_ << ", growth <= " << maxIncrease_ << " per step";
+        Info<< ", adaptive: relaxation <= " << settings_.limitRelaxation
+            << ", particle Courant <= " << settings_.limitParticleCourant
+            << ", fluid Courant <= " << settings_.limitFluidCourant << ", dt_f <= "
+            << settings_.maxDeltaT << ", growth <= " << settings_.maxIncrease << " per step";
     }
     Info<< nl
         << "    voidFraction         ";
     voidFraction_->describe(Info);
     Info<< ", min " << voidfractionMin_;
-    if (smoothingLength_ > 0)
+    if (settings_.smoothingLength > 0)
     {
-        Info<< ", smoothed over " << smoothingLength_ << " D_max";
+        Info<< ", smoothed over " << settings_.smoothingLength << " D_max";
     }
-    Info<< ", ddt(voidfraction) " << (ddtVoidfraction_ ? "on" : "off") << nl
+    Info<< ", ddt(voidfraction) " << (settings_.ddtVoidfraction ? "on" : "off") << nl
         << "    interpolation        "
-        << dict_.getOrDefault<word>("interpolation", "cellPoint")
+        << settings_.dict().getOrDefault<word>("interpolation", "cellPoint")
         << (selfCorrection_ ? ", less the self-induced velocity (stokeslet)"
                             : ", self-induced velocity kept") << nl
         << "    to the particles    ";
     for (const particleInput& in : inputs_) Info<< ' ' << in.property();
-    Info<< (allInputs_ ? " (allInputs)" : " (those the fix reads)") << nl;
+    Info<< (settings_.allInputs ? " (allInputs)" : " (those the fix reads)") << nl;
     if (bedElevation_)
     {
         Info<< "    bedElevation         ";
@@ -407,134 +276,12 @@ Foam::nearbedCoupling::~nearbedCoupling()
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::fileName Foam::nearbedCoupling::demRestart(const bool partial) const
-{
-    return
-        demDirectory()/"restart"
-       /(runTime_.timeName() + (partial ? ".restart.writing" : ".restart"));
-}
-
-
-Foam::fileName Foam::nearbedCoupling::demDirectory() const
-{
-    fileName dir(dict_.getOrDefault<fileName>("demDirectory", "../DEM"));
-    dir.expand();
-    if (!dir.isAbsolute()) dir = runTime_.globalPath()/dir;
-    dir.clean();
-    return dir;
-}
-
-
 void Foam::nearbedCoupling::startDem()
 {
-    nearbed::liggghtsLink::options opts;
-    const fileName dir = demDirectory();
-    opts.directory = dir;
-    opts.script = dict_.getOrDefault<fileName>("demScript", "in.liggghts");
-    opts.log = dict_.getOrDefault<fileName>("demLog", "log.liggghts");
-    const word screen(dict_.getOrDefault<word>("demScreen", "quiet"));
-    if (screen != "quiet" && screen != "full")
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry 'demScreen': expected quiet | full, got " << screen
-            << exit(FatalIOError);
-    }
-    opts.quietRuns = screen == "quiet";
-    const word procs(dict_.getOrDefault<word>("demProcessors", "matchFluid"));
-    if (procs == "matchFluid")
-    {
-        opts.processors = exchange_->matchingProcessorGrid();
-    }
-    else if (procs != "script")
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry 'demProcessors': expected matchFluid | script, got "
-            << procs << exit(FatalIOError);
-    }
-
-    if (!isDir(dir))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry 'demDirectory': no directory " << dir << exit(FatalIOError);
-    }
-    if (!isFile(dir/opts.script))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry 'demScript': no file " << dir/opts.script
-            << exit(FatalIOError);
-    }
-
-    // LIGGGHTS writes its log, the restarts and the script's outputs in the
-    // DEM directory; it aborts without a word where it cannot open its log
-    {
-        const fileName log = dir/opts.log;
-        string problem;
-        if (Pstream::master())
-        {
-            if (::access(log.path().c_str(), W_OK) != 0)
-            {
-                problem = "the folder " + log.path() + " of the DEM's log (entry "
-                    "'demLog' " + opts.log + ") cannot be written: "
-                  + std::strerror(errno);
-            }
-            else if (::access(dir.c_str(), W_OK) != 0)
-            {
-                problem = "the DEM directory " + dir + " cannot be written ("
-                  + std::strerror(errno) + "): LIGGGHTS writes the restarts "
-                    "and the script's outputs there";
-            }
-        }
-        Pstream::scatter(problem);
-        if (!problem.empty())
-        {
-            FatalIOErrorInFunction(dict_)
-                << problem.c_str() << ". Make it writable, or copy the case to "
-                << "a folder of your own" << exit(FatalIOError);
-        }
-        Info<< "Starting LIGGGHTS: " << (dir/opts.script).c_str() << " (its log: "
-            << log.c_str() << ")" << endl;
-    }
-
-    // A run that starts later than 0 resumes from the DEM restart written
-    // with the fluid fields of that time
-    const bool resume = runTime_.value() > 0;
-    const fileName restart = demRestart(false);
-    if (resume && !isFile(restart))
-    {
-        FatalErrorInFunction
-            << "The fluid starts at t = " << runTime_.timeName()
-            << " but there is no DEM restart " << restart.c_str()
-            << " written with it"
-            << (isFile(demRestart(true))
-                ? ": the write of that time was interrupted (the run was killed "
-                  "or the disk is full)" : "")
-            << ". Remove the time directory " << runTime_.timeName()
-            << " (and processor*/" << runTime_.timeName() << ") to resume from "
-            << "the write before it, or start afresh" << exit(FatalError);
-    }
-    // index variables of the DEM script (as -var NAME VALUE)
-    const dictionary& vars = dict_.subOrEmptyDict("demVariables");
-    for (const entry& e : vars)
-    {
-        if (e.keyword().find("nearbed_") == 0)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "entry 'demVariables': " << e.keyword() << " is set by the "
-                << "solver" << exit(FatalIOError);
-        }
-        OStringStream value;
-        const ITstream& is = e.stream();
-        forAll(is, k)
-        {
-            if (k) value << ' ';
-            if (is[k].isString()) value << is[k].stringToken().c_str();  // unquoted
-            else value << is[k];
-        }
-        opts.variables.push_back({e.keyword(), value.str()});
-    }
-    opts.resumed = resume;
-    opts.variables.push_back({"nearbed_resume", resume ? "1" : "0"});
-    opts.variables.push_back({"nearbed_restart", resume ? restart : fileName("none")});
+    nearbed::liggghtsLink::options opts =
+        settings_.demOptions(exchange_->matchingProcessorGrid());
+    const fileName dir = opts.directory;
+    const dictionary& vars = settings_.dict().subOrEmptyDict("demVariables");
     // What the script left, before LIGGGHTS' init: the demVariables are its
     // index variables, the processor grid the one given, no atom is one no
     // run can start from
@@ -604,7 +351,7 @@ void Foam::nearbedCoupling::startDem()
     {
         FatalErrorInFunction
             << "The DEM is at t = " << g6(tDem).c_str() << ", the fluid at t = "
-            << g6(runTime_.value()).c_str() << (resume ? ": the DEM script did not read "
+            << g6(runTime_.value()).c_str() << (opts.resumed ? ": the DEM script did not read "
             "the restart ${nearbed_restart}" : "")
             << exit(FatalError);
     }
@@ -617,10 +364,10 @@ void Foam::nearbedCoupling::selectInputs
     const fluidDrive& drive
 )
 {
-    const word scheme(dict_.getOrDefault<word>("interpolation", "cellPoint"));
+    const word scheme(settings_.dict().getOrDefault<word>("interpolation", "cellPoint"));
     if (scheme != "cell" && scheme != "cellPoint")
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(settings_.dict())
             << "entry 'interpolation': expected cell | cellPoint, got "
             << scheme << exit(FatalIOError);
     }
@@ -630,16 +377,16 @@ void Foam::nearbedCoupling::selectInputs
     // an estimate for isolated particles; in a bed, and for the hindered laws
     // (written with the averaged velocity, which holds every particle's
     // disturbance), it does not apply
-    const word self(dict_.getOrDefault<word>("selfInducedVelocity", "none"));
+    const word self(settings_.dict().getOrDefault<word>("selfInducedVelocity", "none"));
     if (self != "none" && self != "stokeslet")
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(settings_.dict())
             << "entry 'selfInducedVelocity': expected none | stokeslet, got "
             << self << exit(FatalIOError);
     }
     if (self == "stokeslet" && fix_.usesVoidFraction)
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(settings_.dict())
             << "entry 'selfInducedVelocity' stokeslet: the model " << fix_.model.c_str()
             << " of fix " << fix_.id.c_str() << " is written with the averaged "
             << "fluid velocity, which holds every particle's disturbance"
@@ -654,14 +401,14 @@ void Foam::nearbedCoupling::selectInputs
     inputs_.append(velocityInput_);
     // What the fix's law does not read is not sent (its property keeps its
     // default, 1 for the void fraction), unless allInputs
-    if (allInputs_ || fix_.usesVoidFraction)
+    if (settings_.allInputs || fix_.usesVoidFraction)
     {
         particleVoidFraction* eps =
             new particleVoidFraction(voidfraction_, interpolation_());
         inputs_.append(eps);
         voidFractionInput_ = eps;
     }
-    if (dict_.getOrDefault<Switch>("pressureGradientForce", true))
+    if (settings_.dict().getOrDefault<Switch>("pressureGradientForce", true))
     {
         inputs_.append
         (
@@ -677,14 +424,14 @@ void Foam::nearbedCoupling::selectInputs
             << "pressureGradientForce off: the particles feel neither "
             << "buoyancy nor the fluid's pressure gradient" << endl;
     }
-    if (fix_.bedCoupled && (allInputs_ || fix_.needsBed))
+    if (fix_.bedCoupled && (settings_.allInputs || fix_.needsBed))
     {
         bedElevationModel* bed =
-            bedElevationModel::New(dict_, voidfraction_, exchange_()).ptr();
+            bedElevationModel::New(settings_.dict(), voidfraction_, exchange_()).ptr();
         inputs_.append(bed);
         bedElevation_ = bed;
     }
-    else if (fix_.bedCoupled && dict_.found("bedElevation"))
+    else if (fix_.bedCoupled && settings_.dict().found("bedElevation"))
     {
         WarningInFunction
             << "entry 'bedElevation': fix " << fix_.id.c_str() << " (model "
@@ -815,14 +562,14 @@ void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
     // Each number grows with dt_f: the largest step that keeps them all
     // within their limits, growing by maxIncrease at most, in whole DEM steps
     const scalar dt = runTime_.deltaTValue();
-    scalar target = min(maxDeltaT_, maxIncrease_*dt);
+    scalar target = min(settings_.maxDeltaT, settings_.maxIncrease*dt);
     const auto keep = [&](const scalar number, const scalar limit)
     {
         if (number > 0) target = min(target, dt*limit/number);
     };
-    keep(diag_.step().relaxation, limitRelaxation_);
-    keep(diag_.step().particleCourant, limitParticleCourant_);
-    keep(fluidCourant, limitFluidCourant_);
+    keep(diag_.step().relaxation, settings_.limitRelaxation);
+    keep(diag_.step().particleCourant, settings_.limitParticleCourant);
+    keep(fluidCourant, settings_.limitFluidCourant);
     const scalar dtd = dem_->timeStep();
     label steps = max(label(1), label(std::floor(target/dtd*(1 + 1e-12))));
 
@@ -839,11 +586,11 @@ void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
         else if (rest < 2*steps) steps = max(label(1), rest/2);
     };
     land(runTime_.endTime().value());
-    if (writeAtTimes_ && writeInterval_ > 0)
+    if (settings_.writeAtTimes && settings_.writeInterval > 0)
     {
         const scalar t0 = runTime_.startTime().value();
-        const scalar k = std::floor((t - t0)/writeInterval_ + 1e-9) + 1;
-        land(t0 + k*writeInterval_);
+        const scalar k = std::floor((t - t0)/settings_.writeInterval + 1e-9) + 1;
+        land(t0 + k*settings_.writeInterval);
     }
     nextDeltaT_ = steps*dtd;
 }
@@ -852,7 +599,7 @@ void Foam::nearbedCoupling::adaptDeltaT(const scalar fluidCourant)
 void Foam::nearbedCoupling::evolve()
 {
     const scalar dt = runTime_.deltaTValue();
-    if (adaptive_)
+    if (settings_.adaptive)
     {
         const label steps = label(std::round(dt/dem_->timeStep()));
         if (steps < 1 || mag(steps*dem_->timeStep() - dt) > 1e-9*dt)
@@ -878,8 +625,8 @@ void Foam::nearbedCoupling::evolve()
     // them anew; it is renamed into place once the fields are written
     if (writesNow())
     {
-        if (Pstream::master()) mkDir(demRestart(true).path());
-        dem_->writeRestart(demRestart(true));
+        if (Pstream::master()) mkDir(settings_.demRestart(true).path());
+        dem_->writeRestart(settings_.demRestart(true));
     }
     const scalar t2 = diag_.now();
 
@@ -949,7 +696,7 @@ void Foam::nearbedCoupling::afterFluid()
         0.5*fvc::surfaceSum(mag(phi_))().primitiveField()/mesh_.V()*dt
     );
     const scalar fluidCourant = gMax(co);
-    if (adaptive_) adaptDeltaT(fluidCourant);
+    if (settings_.adaptive) adaptDeltaT(fluidCourant);
 
     // Largest and (negated) smallest over the ranks, in one reduction
     const double mine[5] =
@@ -983,8 +730,8 @@ void Foam::nearbedCoupling::afterFluid()
     }
     if
     (
-        (checkInterval_ > 0 && diag_.steps() >= checkInterval_)
-     || (checkInterval_ == 0 && writesNow())
+        (settings_.checkInterval > 0 && diag_.steps() >= settings_.checkInterval)
+     || (settings_.checkInterval == 0 && writesNow())
     )
     {
         printChecks();
@@ -1014,7 +761,7 @@ void Foam::nearbedCoupling::written(const bool fieldsWritten)
         FatalErrorInFunction
             << "The fields of t = " << runTime_.timeName() << " could not be "
             << "written (is the disk full?): the DEM restart "
-            << demRestart(true).c_str() << " is left unfinished, and a resume starts "
+            << settings_.demRestart(true).c_str() << " is left unfinished, and a resume starts "
             << "from the write before" << exit(FatalError);
     }
     // LIGGGHTS does not check its writes: a restart written while the disk
@@ -1022,22 +769,22 @@ void Foam::nearbedCoupling::written(const bool fieldsWritten)
     struct statvfs disk;
     if
     (
-        Pstream::master() && ::statvfs(demRestart(true).c_str(), &disk) == 0
+        Pstream::master() && ::statvfs(settings_.demRestart(true).c_str(), &disk) == 0
      && disk.f_bfree == 0
     )
     {
         FatalErrorInFunction
-            << "The disk holding " << demRestart(true).c_str() << " is full: "
+            << "The disk holding " << settings_.demRestart(true).c_str() << " is full: "
             << "the DEM restart of t = " << runTime_.timeName() << " may be cut "
             << "short and is left unfinished; free space and resume from the "
             << "write before" << exit(FatalError);
     }
     // the time is complete: a resume may start from it
-    if (Pstream::master() && !mv(demRestart(true), demRestart(false)))
+    if (Pstream::master() && !mv(settings_.demRestart(true), settings_.demRestart(false)))
     {
         FatalErrorInFunction
-            << "Cannot rename the DEM restart " << demRestart(true) << " to "
-            << demRestart(false) << exit(FatalError);
+            << "Cannot rename the DEM restart " << settings_.demRestart(true) << " to "
+            << settings_.demRestart(false) << exit(FatalError);
     }
 }
 

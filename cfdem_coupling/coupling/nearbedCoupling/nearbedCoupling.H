@@ -53,6 +53,7 @@ SourceFiles
 #include "bedElevationModel.H"
 #include "momentumSourceModel.H"
 #include "couplingDiagnostics.H"
+#include "couplingSettings.H"
 
 namespace Foam
 {
@@ -76,44 +77,19 @@ class nearbedCoupling
 
         const scalar voidfractionMin_;
 
-        IOdictionary dict_;
-
-        //- Keep d(voidfraction)/dt in the equations
-        bool ddtVoidfraction_;
-
-        //- Do not advance the fluid (the DEM in a frozen flow)
-        bool frozenFluid_;
+        //- couplingProperties, read and checked
+        couplingSettings settings_;
 
         //- The self-induced velocity is taken out of the fluid velocity
         bool selfCorrection_;
-
-        //- Smoothing length [D_max], 0 for none
-        scalar smoothingLength_;
-
-        //- Print the checks every this many coupling steps (0: at writes)
-        label checkInterval_;
-
-        //- Send every input, not only those the fix's model reads
-        bool allInputs_;
 
         //- Static particles (moved by no time integration) kept by the fluid
         //  side (staticParticles cached): gathered and split into cells
         //  once, their drag evaluated here, not exchanged
         bool staticCached_;
 
-        //- couplingInterval adaptive: the fluid step (a whole number of DEM
-        //  steps) follows the limits of adaptiveCoeffs
-        bool adaptive_;
-        scalar limitRelaxation_, limitParticleCourant_, limitFluidCourant_;
-        scalar maxDeltaT_, maxIncrease_;
-
         //- The fluid step of the next coupling step
         scalar nextDeltaT_;
-
-        //- Write times the adaptive steps land on (writeControl runTime or
-        //  adjustableRunTime), every writeInterval_ from the start
-        bool writeAtTimes_;
-        scalar writeInterval_;
 
         particleLocator locator_;
         autoPtr<particleExchange> exchange_;
@@ -158,14 +134,6 @@ class nearbedCoupling
 
 
     // Private Member Functions
-
-        //- The DEM directory (absolute), from the entry demDirectory
-        fileName demDirectory() const;
-
-        //- The DEM restart of the present time: DEM/restart/<time>.restart,
-        //  or (partial) the name it is written under until the fields of
-        //  its time are written
-        fileName demRestart(const bool partial) const;
 
         //- Whether this step writes: a write time or the run's last step
         bool writesNow() const;
@@ -237,11 +205,11 @@ public:
 
     //- couplingInterval adaptive: the fluid step of the next step, to be
     //  set before the time is advanced
-    bool adaptive() const { return adaptive_; }
+    bool adaptive() const { return settings_.adaptive; }
     scalar nextDeltaT() const { return nextDeltaT_; }
 
     //- Whether the fluid is to be advanced (entry frozenFluid)
-    bool fluidFrozen() const { return frozenFluid_; }
+    bool fluidFrozen() const { return settings_.frozenFluid; }
 
     //- Time the fluid step (called around nearbedFoam's PIMPLE loop)
     void fluidStarts();
