@@ -85,22 +85,30 @@ set(NEARBED_FOAM_LINK_PREFIX -pthread -Wl,--add-needed -Wl,--no-as-needed)
 
 find_program(CCACHE_PROGRAM ccache)
 
-# nearbed_openfoam_app(NAME SOURCES files... INCLUDES dirs... LIBS libs...)
+# nearbed_openfoam_app(NAME [LIBRARY] SOURCES files... INCLUDES dirs... LIBS libs...): an OpenFOAM
+# application, or (LIBRARY) a shared library whose include directories and libraries its users get
 function(nearbed_openfoam_app name)
-  cmake_parse_arguments(A "" "" "SOURCES;INCLUDES;LIBS" ${ARGN})
-  add_executable(${name} ${A_SOURCES})
+  cmake_parse_arguments(A "LIBRARY" "" "SOURCES;INCLUDES;LIBS" ${ARGN})
+  if(A_LIBRARY)
+    add_library(${name} SHARED ${A_SOURCES})
+    set(_scope PUBLIC)
+  else()
+    add_executable(${name} ${A_SOURCES})
+    set(_scope PRIVATE)
+  endif()
   add_dependencies(${name} openfoam_headers)
   set_target_properties(${name} PROPERTIES CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON
                         CXX_EXTENSIONS OFF RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
   if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     set_target_properties(${name} PROPERTIES CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   endif()
-  target_compile_definitions(${name} PRIVATE ${NEARBED_FOAM_DEFINITIONS})
+  # the definitions fix OpenFOAM's types (WM_DP, WM_LABEL_SIZE): a library's users need them too
+  target_compile_definitions(${name} ${_scope} ${NEARBED_FOAM_DEFINITIONS})
   target_compile_options(${name} PRIVATE ${NEARBED_FOAM_CXXFLAGS})
-  target_include_directories(${name} PRIVATE ${A_INCLUDES} ${_of_inc})
-  target_link_directories(${name} PRIVATE "${OPENFOAM_LIB_DIR}")
-  target_link_options(${name} PRIVATE ${NEARBED_FOAM_LINK_PREFIX})
-  target_link_libraries(${name} PRIVATE ${A_LIBS} OpenFOAM Pstream dl m)
+  target_include_directories(${name} ${_scope} ${A_INCLUDES} ${_of_inc})
+  target_link_directories(${name} ${_scope} "${OPENFOAM_LIB_DIR}")
+  target_link_options(${name} ${_scope} ${NEARBED_FOAM_LINK_PREFIX})
+  target_link_libraries(${name} ${_scope} ${A_LIBS} OpenFOAM Pstream dl m)
 endfunction()
 
 # --- the coupling -------------------------------------------------------------------------------
@@ -155,14 +163,22 @@ set(NEARBED_COUPLING_INCLUDES
   "${_coupling}/couplingSettings"
   "${NEARBED_ROOT}/liggghts_src")
 
-nearbed_openfoam_app(nearbedFoam
-  SOURCES nearbedFoam/nearbedFoam.C nearbedFoam/channelDrive/channelDrive.C ${NEARBED_COUPLING_SOURCES}
-          $<TARGET_OBJECTS:nearbed_dem_link>
-  INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/nearbedFoam" "${CMAKE_CURRENT_SOURCE_DIR}/nearbedFoam/channelDrive"
-           ${NEARBED_COUPLING_INCLUDES}
+# libnearbedCoupling: the coupling, which includes nothing of the solver; linked by nearbedFoam
+# and by the coupling's unit tests (tests/unit)
+nearbed_openfoam_app(nearbedCoupling LIBRARY
+  SOURCES ${NEARBED_COUPLING_SOURCES} $<TARGET_OBJECTS:nearbed_dem_link>
+  INCLUDES ${NEARBED_COUPLING_INCLUDES}
   LIBS finiteVolume meshTools $<TARGET_FILE:liggghts> MPI::MPI_C)
 # the library file only: LIGGGHTS' include paths (its memory.h, error.h ...) stay out of OpenFOAM's
-add_dependencies(nearbedFoam liggghts)
+add_dependencies(nearbedCoupling liggghts)
+set_target_properties(nearbedCoupling PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib"
+                      BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+target_compile_definitions(nearbedCoupling PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+
+nearbed_openfoam_app(nearbedFoam
+  SOURCES nearbedFoam/nearbedFoam.C nearbedFoam/channelDrive/channelDrive.C
+  INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/nearbedFoam" "${CMAKE_CURRENT_SOURCE_DIR}/nearbedFoam/channelDrive"
+  LIBS nearbedCoupling finiteVolume meshTools MPI::MPI_C)
 set_target_properties(nearbedFoam PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib"
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/libexec")
 # <build>/bin/nearbedFoam: the program behind a check of WM_PROJECT_DIR, which OpenFOAM needs

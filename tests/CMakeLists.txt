@@ -28,6 +28,29 @@ add_test(NAME unit.bed_surface.np2
 set_tests_properties(unit.bed_surface unit.bed_surface.np2 PROPERTIES LABELS "unit"
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
+# The coupling's pieces through libnearbedCoupling: the sparse exchange (1 and 2 ranks), the
+# spherical caps of the divided void fraction and the particle locator on a blockMesh mesh.
+if(TARGET nearbedCoupling)
+  add_executable(test_sparse_exchange unit/test_sparse_exchange.cpp)
+  target_link_libraries(test_sparse_exchange PRIVATE nearbedCoupling GTest::gtest MPI::MPI_CXX)
+  set_target_properties(test_sparse_exchange PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  add_test(NAME unit.sparse_exchange COMMAND test_sparse_exchange)
+  add_test(NAME unit.sparse_exchange.np2
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
+                   $<TARGET_FILE:test_sparse_exchange>)
+  add_test(NAME unit.sparse_exchange.np3
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+                   $<TARGET_FILE:test_sparse_exchange>)
+  add_executable(test_coupling_geometry unit/test_coupling_geometry.cpp)
+  target_link_libraries(test_coupling_geometry PRIVATE nearbedCoupling GTest::gtest)
+  target_compile_options(test_coupling_geometry PRIVATE -Wno-deprecated-declarations -Wno-attributes)
+  set_target_properties(test_coupling_geometry PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  add_test(NAME unit.coupling_geometry COMMAND test_coupling_geometry)
+  set_tests_properties(unit.sparse_exchange unit.sparse_exchange.np2 unit.sparse_exchange.np3
+                       unit.coupling_geometry PROPERTIES LABELS "unit"
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;WM_PROJECT_DIR=${NEARBED_WM_PROJECT_DIR}")
+endif()
+
 # Runs a LIGGGHTS script as the coupling does, calling fix nearbed/drag's begin_input_update() and
 # end_input_update() where the script says (liggghts/test_schemes.py).
 add_executable(nearbed_input_update_driver liggghts/input_update_driver.cpp)

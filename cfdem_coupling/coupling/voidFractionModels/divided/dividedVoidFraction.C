@@ -205,12 +205,7 @@ void Foam::dividedVoidFraction::splitCaps
             splitPoints(particles, i, p);    // a neighbour may not hold its slab
             return;
         }
-        auto below = [R](const scalar t)     // share of the sphere below t
-        {
-            if (t <= -R) return scalar(0);
-            if (t >= R) return scalar(1);
-            return (R + t)*(R + t)*(2*R - t)/(4*R*R*R);
-        };
+        auto below = [R](const scalar t) { return shareBelow(t, R); };
         share[d][0] = below(lo - x[d]);
         share[d][2] = 1 - below(hi - x[d]);
         share[d][1] = 1 - share[d][0] - share[d][2];

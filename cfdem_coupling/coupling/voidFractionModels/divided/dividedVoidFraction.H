@@ -109,6 +109,15 @@ public:
     //- The part points of a unit sphere (for tests and plots)
     const List<vector>& unitPoints() const { return unitPoints_; }
 
+    //- The share of a sphere of radius R below a plane at t from its
+    //  centre: the spherical cap F(t) = (R + t)^2 (2R - t)/(4 R^3)
+    static scalar shareBelow(const scalar t, const scalar R)
+    {
+        if (t <= -R) return 0;
+        if (t >= R) return 1;
+        return (R + t)*(R + t)*(2*R - t)/(4*R*R*R);
+    }
+
     virtual void split
     (
         const coupledParticles& particles,
