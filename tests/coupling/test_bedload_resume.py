@@ -8,7 +8,7 @@ its contact forces evaluated again with the full-step velocities).
 Checked: every run writes its end time (fields, DEM restart, VTK particles); the particle dump of
 the resumed runs holds every frame once (the frames at a resume's start are not repeated) and
 the frames a fluid step after each resume equal the straight run's to the dump's 9 digits, and
-the last within the round-off the bed's contacts amplify; the fluid fields at 0.03 s agree to 1e-6 of their scales; the coupling record's
+the last within the round-off the bed's contacts amplify; the DEM's log holds every run; the fluid fields at 0.03 s agree to 1e-6 of their scales; the coupling record's
 segments, read in order, hold every step once."""
 import os
 
@@ -101,6 +101,13 @@ def test_resumed_bedload_matches_straight_run(tmp_path, np_):
         scale = np.abs(fa).max()
         print(f"{np_} rank(s), {field} at 0.03 s: {np.abs(fa - fb).max() / scale:.2e} of its scale")
         assert np.abs(fa - fb).max() < 1e-6 * scale, field
+
+    # the DEM's log holds the three runs (a resumed one appends to it), each resume the note of
+    # the frames it cut (the last run's end frame, written again)
+    log = open(os.path.join(split, "DEM", "log.liggghts")).read().splitlines()
+    assert sum(line.startswith("nearbed: D=") for line in log) == 3
+    cuts = [line for line in log if line.startswith("Coupling: resumed at step")]
+    assert [c.split(":")[1] for c in cuts] == [" resumed at step 500", " resumed at step 1000"]
 
     # the record's segments (0, 0.01, 0.02) hold each step once, those of the straight run
     base = os.path.join(split, "CFD", "postProcessing", "coupling")

@@ -6,6 +6,7 @@
 #include "recordSegments.H"
 #include "nearbed_exchange.h"
 #include "OSspecific.H"
+#include "messageNumbers.H"
 #include "Pstream.H"
 
 #include <mpi.h>
@@ -23,13 +24,7 @@ using nearbed::exchange::kFluidRelaxationLimit;
 using nearbed::exchange::kParticleCourantLimit;
 using nearbed::exchange::kFluidCourantLimit;
 
-// Numbers in messages: six digits, whatever the streams' precision
-std::string g6(const Foam::scalar v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.6g", v);
-    return buf;
-}
+using nearbed::g6;
 
 } // End anonymous namespace
 

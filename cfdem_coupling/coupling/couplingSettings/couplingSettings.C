@@ -5,6 +5,7 @@
 #include "couplingSettings.H"
 #include "entryChecks.H"
 #include "OSspecific.H"
+#include "messageNumbers.H"
 #include "OStringStream.H"
 #include "Pstream.H"
 
@@ -30,13 +31,7 @@ const char* const kEntries[] =
     "staticParticles", "couplingInterval", "adaptiveCoeffs"
 };
 
-// Numbers in messages: six digits, whatever the streams' precision
-std::string g6(const Foam::scalar v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.6g", v);
-    return buf;
-}
+using nearbed::g6;
 
 } // End anonymous namespace
 

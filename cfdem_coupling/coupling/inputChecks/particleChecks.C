@@ -19,23 +19,15 @@
 #include <unordered_map>
 #include <vector>
 
+#include "messageNumbers.H"
+
 namespace
 {
 
 // Lines of bad atoms listed per rank; the rest are counted
 const int kMaxLines = 20;
 
-std::string g6(const double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.6g", v);
-    return buf;
-}
-
-std::string g6(const double* v)
-{
-    return "(" + g6(v[0]) + " " + g6(v[1]) + " " + g6(v[2]) + ")";
-}
+using nearbed::g6;
 
 bool finite3(const double* v)
 {

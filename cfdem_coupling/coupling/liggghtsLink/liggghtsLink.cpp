@@ -143,7 +143,10 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
 {
     MPI_Comm_dup(comm, &comm_);
 
-    std::vector<std::string> args = {"liggghts", "-log", opts_.log, "-echo", "log"};
+    // a resumed run appends to the log of the runs before it (the command
+    // line's -log starts it afresh)
+    std::vector<std::string> args =
+        {"liggghts", "-log", opts_.resumed ? "none" : opts_.log, "-echo", "log"};
     for (const auto& v : opts_.variables)
     {
         args.push_back("-var");
@@ -156,6 +159,7 @@ liggghtsLink::liggghtsLink(MPI_Comm comm, const options& opts)
     inDirectory([&]()
     {
         lmp_ = new LAMMPS(static_cast<int>(argv.size()), argv.data(), comm_);
+        if (opts_.resumed) lmp_->input->one(("log " + opts_.log + " append").c_str());
         if (!opts_.processors.empty())
         {
             lmp_->input->one(("processors " + opts_.processors).c_str());

@@ -9,6 +9,7 @@
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "OSspecific.H"
+#include "messageNumbers.H"
 #include "OStringStream.H"
 #include "recordSegments.H"
 #include "nearbed_exchange.h"
@@ -33,17 +34,11 @@ using nearbed::exchange::kParticleCourantLimit;
 using nearbed::exchange::kFluidCourantLimit;
 using nearbed::exchange::kCellParticleVolumeLimit;
 
-// Numbers in messages: six digits, whatever the streams' precision
-std::string g6(const Foam::scalar v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.6g", v);
-    return buf;
-}
+using nearbed::g6;
 
 std::string g6(const Foam::vector& v)
 {
-    return "(" + g6(v.x()) + " " + g6(v.y()) + " " + g6(v.z()) + ")";
+    return g6(v.cdata());
 }
 
 } // End anonymous namespace

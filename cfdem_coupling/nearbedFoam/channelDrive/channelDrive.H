@@ -125,13 +125,8 @@ class channelDrive
 {
 public:
 
-    //- How the channel is driven
-    enum class driveType
-    {
-        slope,              //!< body force g S along the bed
-        pressureGradient,   //!< fixed mean kinematic pressure gradient
-        flowRate            //!< mean gradient that holds the fluid flux
-    };
+    //- How the channel is driven (slope, pressureGradient, flowRate)
+    using driveType = fluidDrive::kind;
 
     //- Names of driveType, as written in the dictionary
     static const Enum<driveType> driveTypeNames;
@@ -298,10 +293,7 @@ public:
 
             kind driveKind() const
             {
-                return
-                    drive_ == driveType::slope ? kind::slope
-                  : drive_ == driveType::flowRate ? kind::flowRate
-                  : kind::pressureGradient;
+                return drive_;
             }
 
             vector drivingAcceleration() const
