@@ -164,3 +164,22 @@ def test_solver_without_wm_project_dir(tmp_path):
         f"nearbedFoam: WM_PROJECT_DIR={tmp_path} has no etc/controlDict: OpenFOAM v1912 finds its "
         "etc/ files there; set WM_PROJECT_DIR to the OpenFOAM installation (Debian's package: "
         "/usr/share/openfoam; bash scripts/install_deps.sh installs it)")
+
+
+def test_resume_from_an_earlier_write_keeps_each_step_once(tmp_path):
+    """A run resumed from a write before its last (the later ones removed) at a fixed flow rate
+    (-top 1: the drive's gradient log gradP.dat): the segments of the coupling record and of the
+    drive's log, read in order, hold every step once, up to the new end."""
+    case = copy(tmp_path)
+    allrun(case, "-top", 1, "-end", 0.01)
+    allrun(case, "-top", 1, "-end", 0.02)
+    for path in (os.path.join(case, "CFD", "0.02"), os.path.join(case, "DEM", "restart", "0.02.restart")):
+        subprocess.run(["rm", "-rf", path], check=True)
+    allrun(case, "-top", 1, "-end", 0.03)
+    np.testing.assert_allclose(record_times(case), DT_F * np.arange(1, 61), rtol=0, atol=1e-12)
+    base = os.path.join(case, "CFD", "postProcessing", "channelDrive")
+    assert sorted(os.listdir(base), key=float) == ["0", "0.01"]
+    times = []
+    for d in sorted(os.listdir(base), key=float):
+        times += list(np.loadtxt(os.path.join(base, d, "gradP.dat"), comments="#", ndmin=2)[:, 0])
+    np.testing.assert_allclose(times, DT_F * np.arange(1, 61), rtol=0, atol=1e-9)

@@ -17,6 +17,7 @@
 #include "calculatedFvPatchFields.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "recordSegments.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -526,11 +527,17 @@ void Foam::channelDrive::recordStep()
     {
         if (!log_.valid())
         {
-            const fileName dir
-            (
-                time.globalPath()/"postProcessing"/"channelDrive"
-               /startTimeName_
-            );
+            const fileName base(time.globalPath()/"postProcessing"/"channelDrive");
+            // a resumed run: the earlier segments hold the steps up to its start
+            if (time.startTime().value() > 0)
+            {
+                resumeRecordSegments
+                (
+                    base, "gradP.dat", time.startTime().value(),
+                    0.5*time.deltaTValue()
+                );
+            }
+            const fileName dir(base/startTimeName_);
             mkDir(dir);
             log_.reset(new OFstream(dir/"gradP.dat"));
             log_()
