@@ -42,7 +42,7 @@ if(TARGET nearbedCoupling)
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
                    $<TARGET_FILE:test_sparse_exchange>)
   add_executable(test_coupling_geometry unit/test_coupling_geometry.cpp)
-  target_link_libraries(test_coupling_geometry PRIVATE nearbedCoupling GTest::gtest)
+  target_link_libraries(test_coupling_geometry PRIVATE nearbedCoupling GTest::gtest MPI::MPI_CXX)
   target_compile_options(test_coupling_geometry PRIVATE -Wno-deprecated-declarations -Wno-attributes)
   set_target_properties(test_coupling_geometry PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
   add_test(NAME unit.coupling_geometry COMMAND test_coupling_geometry)

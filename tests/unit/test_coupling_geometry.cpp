@@ -3,9 +3,12 @@
 //    of the sphere's slices pi (R^2 - z^2) integrated by Simpson's rule (exact for a quadratic
 //    integrand), and its limits;
 //  - particleLocator::findCell on a graded blockMesh mesh (cells of different sizes in every
-//    direction) against OpenFOAM's own search (polyMesh::findCell) at random points, with and
-//    without a seed cell, the half-open rule on the faces (a point on a face between two cells
-//    belongs to the cell above it: particleLocator.H) and points outside the mesh.
+//    direction, periodic in x and y) against OpenFOAM's own search (polyMesh::findCell) at
+//    random points, with and without a seed cell, the half-open rule on the faces (a point on a
+//    face between two cells belongs to the cell above it: particleLocator.H) and points outside
+//    the mesh;
+//  - particleExchange on that mesh (one rank): its box, the owner of a point, a ball inside the
+//    box, the processor grid LIGGGHTS is given.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,6 +21,9 @@
 #include "fvCFD.H"
 #include "dividedVoidFraction.H"
 #include "particleLocator.H"
+#include "particleExchange.H"
+
+#include <mpi.h>
 
 namespace {
 
@@ -93,8 +99,11 @@ class Locator : public ::testing::Test
           "vertices ((0 0 0) (0.01 0 0) (0.01 0.008 0) (0 0.008 0)\n"
           "          (0 0 0.012) (0.01 0 0.012) (0.01 0.008 0.012) (0 0.008 0.012));\n"
           "blocks (hex (0 1 2 3 4 5 6 7) (5 4 6) simpleGrading (2 0.5 3));\n"
-          "boundary (walls { type wall; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5)\n"
-          "                                    (0 1 5 4) (3 7 6 2)); });\n");
+          "boundary (walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
+          "  left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }\n"
+          "  right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }\n"
+          "  front { type cyclic; neighbourPatch back; faces ((0 1 5 4)); }\n"
+          "  back { type cyclic; neighbourPatch front; faces ((3 7 6 2)); });\n");
     ASSERT_EQ(std::system(("blockMesh -case " + root_ + "/case > " + root_ + "/log.blockMesh 2>&1")
                           .c_str()), 0) << "blockMesh failed: see " << root_ << "/log.blockMesh";
     time_ = new Foam::Time(Foam::Time::controlDictName, Foam::fileName(root_), "case");
@@ -156,8 +165,30 @@ TEST_F(Locator, APointOutsideIsInNoCell)
   }
 }
 
+TEST_F(Locator, TheExchangeKnowsItsBoxAndOwners)
+{
+  // one rank: its box is the mesh's, it owns every point of it (the periodic directions and
+  // the wrap are set when the DEM is attached, which this test has not)
+  const Foam::particleLocator locator(*mesh_);
+  const Foam::particleExchange exchange(*mesh_, locator);
+  const Foam::boundBox &box = exchange.domain();
+  EXPECT_NEAR(box.min().x(), 0.0, 1e-15);
+  EXPECT_NEAR(box.max().x(), 0.01, 1e-15);
+  EXPECT_NEAR(box.max().y(), 0.008, 1e-15);
+  EXPECT_NEAR(box.max().z(), 0.012, 1e-15);
+  EXPECT_EQ(exchange.owner(Foam::point(0.009, 0.0005, 0.006)), 0);
+  EXPECT_EQ(exchange.owner(Foam::point(0.0, 0.0, 0.0)), 0);             // the closed lower faces
+  EXPECT_EQ(exchange.owner(Foam::point(0.005, 0.004, 0.0125)), -1);     // above the top wall
+  EXPECT_TRUE(exchange.ballInside(Foam::point(0.005, 0.004, 0.006), 0.001));
+  EXPECT_FALSE(exchange.ballInside(Foam::point(0.0005, 0.004, 0.006), 0.001));
+  EXPECT_EQ(exchange.matchingProcessorGrid(), "1 1 1");
+}
+
 int main(int argc, char **argv)
 {
+  MPI_Init(&argc, &argv);      // the exchange duplicates the world's communicator
   ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
+  const int failed = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return failed;
 }
