@@ -144,6 +144,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/particleInputs/particleInterpolation.C"
   "${_coupling}/inputChecks/demScript.C"
   "${_coupling}/inputChecks/particleChecks.C"
+  "${_coupling}/inputChecks/stopIfAny.C"
   "${_coupling}/bedElevationModels/bedElevationModel.C"
   "${_coupling}/bedElevationModels/voidFractionCrossing.C"
   "${_coupling}/momentumSourceModels/momentumSourceModel.C"

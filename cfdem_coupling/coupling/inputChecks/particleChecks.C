@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "messageNumbers.H"
+#include "stopIfAny.H"
 
 namespace
 {
@@ -35,38 +36,6 @@ bool finite3(const double* v)
 }
 
 
-// Stop on every rank if any rank has lines; the master prints them all
-void stopIfAny(const std::string& local, const std::string& title)
-{
-    int me, nProcs;
-    MPI_Comm_rank(MPI_COMM_WORLD, &me);
-    MPI_Comm_size(MPI_COMM_WORLD, &nProcs);
-    int len = static_cast<int>(local.size());
-    int any = 0;
-    MPI_Allreduce(&len, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    if (!any) return;
-
-    std::vector<int> lens(nProcs), offsets(nProcs, 0);
-    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::string all;
-    if (me == 0)
-    {
-        for (int r = 1; r < nProcs; ++r) offsets[r] = offsets[r-1] + lens[r-1];
-        all.resize(offsets[nProcs-1] + lens[nProcs-1]);
-    }
-    MPI_Gatherv
-    (
-        local.data(), len, MPI_CHAR, &all[0], lens.data(), offsets.data(),
-        MPI_CHAR, 0, MPI_COMM_WORLD
-    );
-    if (me == 0)
-    {
-        FatalErrorInFunction
-            << title.c_str() << Foam::nl << all.c_str() << Foam::exit(Foam::FatalError);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);  // the master's FatalError ends the run
-    ::exit(1);
-}
 
 
 // Collects the lines of one rank, at most kMaxLines
@@ -418,8 +387,9 @@ void Foam::checkParticles
     {
         for (const std::string& f : files) from += (from.empty() ? "" : ", ") + f;
     }
-    stopIfAny
+    nearbed::stopIfAny
     (
+        MPI_COMM_WORLD,
         bad.str(),
         "Atoms of the DEM that no run can start from: correct them in the DEM "
         "script " + script.describe()

@@ -5,6 +5,7 @@
 #include "particleExchange.H"
 #include "coupledPolyPatch.H"
 #include "mathematicalConstants.H"
+#include "stopIfAny.H"
 
 #include <algorithm>
 #include <cstdint>
@@ -105,34 +106,7 @@ void Foam::particleExchange::stopIfAny
     const std::string& title
 ) const
 {
-    int me, nProcs;
-    MPI_Comm_rank(comm_, &me);
-    MPI_Comm_size(comm_, &nProcs);
-
-    int len = static_cast<int>(local.size());
-    int any = 0;
-    MPI_Allreduce(&len, &any, 1, MPI_INT, MPI_MAX, comm_);
-    if (!any) return;
-
-    std::vector<int> lens(nProcs), offsets(nProcs, 0);
-    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, comm_);
-    std::string all;
-    if (me == 0)
-    {
-        for (int r = 1; r < nProcs; ++r) offsets[r] = offsets[r-1] + lens[r-1];
-        all.resize(offsets[nProcs-1] + lens[nProcs-1]);
-    }
-    MPI_Gatherv
-    (
-        local.data(), len, MPI_CHAR, &all[0], lens.data(), offsets.data(),
-        MPI_CHAR, 0, comm_
-    );
-    if (me == 0)
-    {
-        FatalErrorInFunction << title.c_str() << nl << all.c_str() << exit(FatalError);
-    }
-    MPI_Barrier(comm_);  // the master's FatalError ends the run
-    ::exit(1);
+    nearbed::stopIfAny(comm_, local, title);
 }
 
 
