@@ -28,10 +28,6 @@ namespace
 
 // Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md), shared with
 // fix nearbed/drag and Python
-using nearbed::exchange::kRelaxationLimit;
-using nearbed::exchange::kFluidRelaxationLimit;
-using nearbed::exchange::kParticleCourantLimit;
-using nearbed::exchange::kFluidCourantLimit;
 using nearbed::exchange::kCellParticleVolumeLimit;
 
 using nearbed::g6;
