@@ -70,6 +70,15 @@ std::string format(const char *fmt, ...)
   return buf;
 }
 
+//- The row of a keyword table named `name`, or NULL
+template <class Row, size_t N>
+const Row *find_row(const Row (&rows)[N], const char *name)
+{
+  for (const Row &row : rows)
+    if (strcmp(row.name, name) == 0) return &row;
+  return NULL;
+}
+
 std::string name_list(const char *const *names, int count)
 {
   std::string s;
@@ -168,8 +177,8 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
 }
 
 /* ----------------------------------------------------------------------
-   the keyword loop: each keyword checks its arity and its values; checks that need several
-   keywords are in check_settings()
+   the keyword loop over the tables of the keywords: each keyword checks its arity and its
+   values; checks that need several keywords are in check_settings()
 ------------------------------------------------------------------------- */
 
 void FixNearbedDrag::parse_arguments(int narg, char **arg)
@@ -201,6 +210,50 @@ void FixNearbedDrag::parse_arguments(int narg, char **arg)
   const NumberRule every = {"a whole number of steps EVERY in [1,1e9]", 1.0, 1e9, false, false,
                             true};
 
+  // keyword, arity, what a missing value's message expects (NULL: the rule's text), rules, targets
+  const NumbersKeyword numbers[] = {
+    {"rho_f", 1, NULL, {density}, {&rho_f_}},
+    {"nu", 1, NULL, {viscosity}, {&nu_}},
+    {"alpha", 1, NULL, {alpha}, {&params_.alpha}},  // its range depends on beta1: check_settings
+    {"beta1", 1, NULL, {beta1}, {&params_.beta1}},
+    {"beta2", 1, NULL, {beta2}, {&params_.beta2}},
+    {"hcut", 1, NULL, {hcut}, {&params_.hcut}},
+    {"voidfraction", 1, NULL, {voidfraction}, {&eps_uniform_}},
+    {"eps_min", 1, NULL, {eps_min}, {&params_.eps_min}},
+    {"buoyancy", 3, "the gravity vector GX GY GZ", {any_gravity, any_gravity, any_gravity},
+     {&gravity_[0], &gravity_[1], &gravity_[2]}},
+    {"bed_bin", 1, NULL, {bin}, {&bed_settings_.bin_xy}},
+    {"bed_slab", 1, NULL, {slab}, {&bed_settings_.slab_dz}},
+    {"bed_fraction", 1, NULL, {fraction}, {&bed_settings_.solid_fraction}},
+    {"bed_every", 1, NULL, {steps}, {&bed_every_}},
+    {"buried", 3, "DEPTH SPEED EVERY", {depth, speed, every},
+     {&buried_depth_, &buried_speed_, &buried_every_}},
+    {"vmax", 1, NULL, {vmax}, {&vmax_given_}},
+  };
+  // the values after a source of fluid and bed
+  const NumbersKeyword source_values[] = {
+    {"fluid uniform", 3, "UX UY UZ", {any_velocity, any_velocity, any_velocity},
+     {&u_uniform_[0], &u_uniform_[1], &u_uniform_[2]}},
+    {"fluid channel", 3, "Z0 H UMAX", {bed_elevation, flow_depth, surface_velocity},
+     {&channel_z0_, &channel_depth_, &channel_umax_}},
+    {"bed plane", 1, NULL, {bed_elevation}, {&bed_z0_}},
+    {"bed particles", 1, NULL, {floor_elevation}, {&bed_z0_}},
+  };
+  // the words of fluid and bed in the order of FluidSource and BedSource (after None)
+  static const char *const fluid_sources[3] = {"uniform", "channel", "coupled"};
+  static const char *const bed_sources[3] = {"plane", "particles", "coupled"};
+  const WordKeyword words[] = {
+    {"model", "one of " + model_list(), "model", "one of " + model_list(), law::kModelNames,
+     law::kModelCount, [this](int k) { model_ = static_cast<law::Model>(k); }},
+    {"scheme", scheme_list(), "scheme", scheme_list(), law::kSchemeNames, law::kSchemeCount,
+     [this](int k) { scheme_ = static_cast<law::Scheme>(k); }},
+    {"fluid", "uniform UX UY UZ | channel Z0 H UMAX | coupled", "source",
+     name_list(fluid_sources, 3), fluid_sources, 3,
+     [this](int k) { fluid_ = static_cast<FluidSource>(k); }},
+    {"bed", "plane Z0 | particles Z0 | coupled", "source", name_list(bed_sources, 3), bed_sources,
+     3, [this](int k) { bed_ = static_cast<BedSource>(k + 1); }},
+  };
+
   int iarg = 3;
   while (iarg < narg) {
     const char *key = arg[iarg];
@@ -208,119 +261,22 @@ void FixNearbedDrag::parse_arguments(int narg, char **arg)
       std::string msg = "keyword '" + std::string(key) + "' given twice";
       error->fix_error(FLERR, this, msg.c_str());
     }
-    if (strcmp(key, "model") == 0) {
-      require_args(iarg, 1, narg, key, ("one of " + model_list()).c_str());
-      if (!law::model_from_name(arg[iarg+1], model_)) {
-        std::string msg = "keyword 'model': unknown model '" + std::string(arg[iarg+1])
-                          + "'; expected one of " + model_list();
+    if (const NumbersKeyword *k = find_row(numbers, key)) {
+      iarg = read_numbers(*k, iarg, narg, arg);
+    } else if (const WordKeyword *k = find_row(words, key)) {
+      require_args(iarg, 1, narg, key, k->missing.c_str());
+      const char *word = arg[iarg+1];
+      int w = 0;
+      while (w < k->count && strcmp(word, k->words[w]) != 0) ++w;
+      if (w == k->count) {
+        std::string msg = "keyword '" + std::string(key) + "': unknown " + k->what + " '"
+                          + word + "'; expected " + k->expected;
         error->fix_error(FLERR, this, msg.c_str());
       }
-      iarg += 2;
-    } else if (strcmp(key, "scheme") == 0) {
-      require_args(iarg, 1, narg, key, scheme_list().c_str());
-      if (!law::scheme_from_name(arg[iarg+1], scheme_)) {
-        std::string msg = "keyword 'scheme': unknown scheme '" + std::string(arg[iarg+1])
-                          + "'; expected " + scheme_list();
-        error->fix_error(FLERR, this, msg.c_str());
-      }
-      iarg += 2;
-    } else if (strcmp(key, "rho_f") == 0) {
-      require_args(iarg, 1, narg, key, density.expected);
-      rho_f_ = number(arg[iarg+1], key, density);
-      iarg += 2;
-    } else if (strcmp(key, "nu") == 0) {
-      require_args(iarg, 1, narg, key, viscosity.expected);
-      nu_ = number(arg[iarg+1], key, viscosity);
-      iarg += 2;
-    } else if (strcmp(key, "fluid") == 0) {
-      require_args(iarg, 1, narg, key, "uniform UX UY UZ | channel Z0 H UMAX | coupled");
-      const char *src = arg[iarg+1];
-      if (strcmp(src, "uniform") == 0) {
-        require_args(iarg+1, 3, narg, "fluid uniform", "UX UY UZ");
-        for (int d = 0; d < 3; ++d) u_uniform_[d] = number(arg[iarg+2+d], "fluid uniform", any_velocity);
-        fluid_ = FluidSource::Uniform;
-        iarg += 5;
-      } else if (strcmp(src, "channel") == 0) {
-        require_args(iarg+1, 3, narg, "fluid channel", "Z0 H UMAX");
-        channel_z0_ = number(arg[iarg+2], "fluid channel", bed_elevation);
-        channel_depth_ = number(arg[iarg+3], "fluid channel", flow_depth);
-        channel_umax_ = number(arg[iarg+4], "fluid channel", surface_velocity);
-        fluid_ = FluidSource::Channel;
-        iarg += 5;
-      } else if (strcmp(src, "coupled") == 0) {
-        fluid_ = FluidSource::Coupled;
-        iarg += 2;
-      } else {
-        std::string msg = "keyword 'fluid': unknown source '" + std::string(src)
-                          + "'; expected uniform | channel | coupled";
-        error->fix_error(FLERR, this, msg.c_str());
-      }
-    } else if (strcmp(key, "bed") == 0) {
-      require_args(iarg, 1, narg, key, "plane Z0 | particles Z0 | coupled");
-      const char *src = arg[iarg+1];
-      if (strcmp(src, "plane") == 0) {
-        require_args(iarg+1, 1, narg, "bed plane", bed_elevation.expected);
-        bed_z0_ = number(arg[iarg+2], "bed plane", bed_elevation);
-        bed_ = BedSource::Plane;
-        iarg += 3;
-      } else if (strcmp(src, "particles") == 0) {
-        require_args(iarg+1, 1, narg, "bed particles", floor_elevation.expected);
-        bed_z0_ = number(arg[iarg+2], "bed particles", floor_elevation);
-        bed_ = BedSource::Particles;
-        iarg += 3;
-      } else if (strcmp(src, "coupled") == 0) {
-        bed_ = BedSource::Coupled;
-        iarg += 2;
-      } else {
-        std::string msg = "keyword 'bed': unknown source '" + std::string(src)
-                          + "'; expected plane | particles | coupled";
-        error->fix_error(FLERR, this, msg.c_str());
-      }
-    } else if (strcmp(key, "alpha") == 0) {
-      require_args(iarg, 1, narg, key, alpha.expected);
-      params_.alpha = number(arg[iarg+1], key, alpha);  // its range depends on beta1
-      iarg += 2;
-    } else if (strcmp(key, "beta1") == 0) {
-      require_args(iarg, 1, narg, key, beta1.expected);
-      params_.beta1 = number(arg[iarg+1], key, beta1);
-      iarg += 2;
-    } else if (strcmp(key, "beta2") == 0) {
-      require_args(iarg, 1, narg, key, beta2.expected);
-      params_.beta2 = number(arg[iarg+1], key, beta2);
-      iarg += 2;
-    } else if (strcmp(key, "hcut") == 0) {
-      require_args(iarg, 1, narg, key, hcut.expected);
-      params_.hcut = number(arg[iarg+1], key, hcut);
-      iarg += 2;
-    } else if (strcmp(key, "voidfraction") == 0) {
-      require_args(iarg, 1, narg, key, voidfraction.expected);
-      eps_uniform_ = number(arg[iarg+1], key, voidfraction);
-      iarg += 2;
-    } else if (strcmp(key, "eps_min") == 0) {
-      require_args(iarg, 1, narg, key, eps_min.expected);
-      params_.eps_min = number(arg[iarg+1], key, eps_min);
-      iarg += 2;
-    } else if (strcmp(key, "buoyancy") == 0) {
-      require_args(iarg, 3, narg, key, "the gravity vector GX GY GZ");
-      for (int d = 0; d < 3; ++d) gravity_[d] = number(arg[iarg+1+d], key, any_gravity);
-      buoyancy_ = true;
-      iarg += 4;
-    } else if (strcmp(key, "bed_bin") == 0) {
-      require_args(iarg, 1, narg, key, bin.expected);
-      bed_settings_.bin_xy = number(arg[iarg+1], key, bin);
-      iarg += 2;
-    } else if (strcmp(key, "bed_slab") == 0) {
-      require_args(iarg, 1, narg, key, slab.expected);
-      bed_settings_.slab_dz = number(arg[iarg+1], key, slab);
-      iarg += 2;
-    } else if (strcmp(key, "bed_fraction") == 0) {
-      require_args(iarg, 1, narg, key, fraction.expected);
-      bed_settings_.solid_fraction = number(arg[iarg+1], key, fraction);
-      iarg += 2;
-    } else if (strcmp(key, "bed_every") == 0) {
-      require_args(iarg, 1, narg, key, steps.expected);
-      bed_every_ = static_cast<int>(number(arg[iarg+1], key, steps));
-      iarg += 2;
+      k->select(w);
+      const std::string source = std::string(key) + " " + word;
+      const NumbersKeyword *values = find_row(source_values, source.c_str());
+      iarg = values ? read_numbers(*values, iarg + 1, narg, arg) : iarg + 2;
     } else if (strcmp(key, "bed_group") == 0) {
       require_args(iarg, 1, narg, key, "a group ID");
       int ig = group->find(arg[iarg+1]);
@@ -330,22 +286,27 @@ void FixNearbedDrag::parse_arguments(int narg, char **arg)
       }
       bed_group_bit_ = group->bitmask[ig];
       iarg += 2;
-    } else if (strcmp(key, "buried") == 0) {
-      require_args(iarg, 3, narg, key, "DEPTH SPEED EVERY");
-      buried_depth_ = number(arg[iarg+1], key, depth);
-      buried_speed_ = number(arg[iarg+2], key, speed);
-      buried_every_ = static_cast<int>(number(arg[iarg+3], key, every));
-      buried_ = true;
-      iarg += 4;
-    } else if (strcmp(key, "vmax") == 0) {
-      require_args(iarg, 1, narg, key, vmax.expected);
-      vmax_given_ = number(arg[iarg+1], key, vmax);
-      iarg += 2;
     } else {
       std::string msg = "unknown keyword '" + std::string(key) + "'";
       error->fix_error(FLERR, this, msg.c_str());
     }
   }
+  buoyancy_ = given_.count("buoyancy") != 0;
+  buried_ = given_.count("buried") != 0;
+}
+
+//- The values of a numbers keyword whose (last) word is arg[iarg]; returns the next argument.
+int FixNearbedDrag::read_numbers(const NumbersKeyword &keyword, int iarg, int narg, char **arg)
+{
+  require_args(iarg, keyword.arity, narg, keyword.name,
+               keyword.expected ? keyword.expected : keyword.rule[0].expected);
+  for (int v = 0; v < keyword.arity; ++v) {
+    const double value = number(arg[iarg + 1 + v], keyword.name, keyword.rule[v]);
+    const Target &t = keyword.target[v];
+    if (t.real) *t.real = value;
+    else *t.whole = static_cast<int>(value);
+  }
+  return iarg + 1 + keyword.arity;
 }
 
 /* ----------------------------------------------------------------------

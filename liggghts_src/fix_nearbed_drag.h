@@ -24,6 +24,7 @@ FixStyle(nearbed/drag,FixNearbedDrag)
 #include "nearbed_drag_law.h"
 #include "nearbed_drag_scheme.h"
 #include "nearbed_bed_surface.h"
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -142,6 +143,40 @@ class FixNearbedDrag : public Fix {
     bool whole;
   };
 
+  //- Where a number goes: a double, or an int (a whole number)
+  struct Target {
+    Target() : real(NULL), whole(NULL) {}
+    Target(double *p) : real(p), whole(NULL) {}
+    Target(int *p) : real(NULL), whole(p) {}
+    double *real;
+    int *whole;
+  };
+
+  //- A keyword followed by numbers: its name as the messages give it ("fluid uniform" for the
+  //  values after a source), how many, what the message of missing values expects (NULL: the
+  //  rule's text), and each value's rule and target.
+  struct NumbersKeyword {
+    const char *name;
+    int arity;
+    const char *expected;
+    NumberRule rule[3];
+    Target target[3];
+  };
+
+  //- A keyword followed by a word of a list (model, scheme, the source of fluid and bed): what
+  //  the message of a missing word expects, what an unknown word is ("model" ...) and the list
+  //  that message gives, the words, and what the k-th word selects. The values a source takes
+  //  are the numbers keyword "<keyword> <word>".
+  struct WordKeyword {
+    const char *name;
+    std::string missing;
+    const char *what;
+    std::string expected;
+    const char *const *words;
+    int count;
+    std::function<void(int)> select;
+  };
+
   //- What pass 1 found in a chunk: any invalid input or relative speed beyond the bound (the
   //  velocity bound minus the largest fluid speed, squared), and the clips.
   struct ChunkChecks {
@@ -226,6 +261,7 @@ class FixNearbedDrag : public Fix {
 
   // parsing and checking of the arguments
   void parse_arguments(int narg, char **arg);
+  int read_numbers(const NumbersKeyword &keyword, int iarg, int narg, char **arg);
   void check_settings();
   void require_args(int iarg, int count, int narg, const char *keyword, const char *expected);
   double number(const char *text, const char *keyword, const NumberRule &rule);
