@@ -5,11 +5,11 @@
 #include "fix_nearbed_drag.h"
 #include "nearbed_drag_batch.h"
 #include "nearbed_exchange.h"
+#include "nearbed_format.h"
 
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -48,10 +48,6 @@ const double kBedSolidFraction = 0.3;
 // Particles per chunk of post_force: the packed arrays (8 doubles each) stay in the L1/L2 cache.
 const int kChunk = 512;
 
-// Default velocity bound: this many times the sum of the largest fluid speed, the largest Stokes
-// settling speed and the largest particle speed at the run's setup.
-const double kVelocityBoundFactor = 10.0;
-
 // Global restart record: a negative tag (a window length is >= 0) marks the layout: -1
 // {tag, window, model}, -2 {tag, window, model, forces held}; files of earlier versions hold
 // {window} alone.
@@ -60,15 +56,7 @@ const double kRestartTag = -2.0;
 // Per atom, the held forces: force less the fix's share (3), torque (3)
 const int kHeldForceColumns = 6;
 
-std::string format(const char *fmt, ...)
-{
-  char buf[1024];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(buf, sizeof(buf), fmt, ap);
-  va_end(ap);
-  return buf;
-}
+using nearbed::format;
 
 //- The row of a keyword table named `name`, or NULL
 template <class Row, size_t N>
@@ -137,7 +125,7 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   state_(NULL), held_forces_(NULL), forces_held_(false), window_time_(0.0), announced_(false), warned_interval_(0.0),
   integrated_bit_(0), moved_bit_(0), static_to_coupling_(false), buried_checked_step_(-1),
   frozen_ready_(false),
-  velocity_bound_(HUGE_VAL), fluid_speed_(0.0), settling_speed_(0.0), particle_speed_(0.0),
+  bound_(law::velocity_bound(0.0, 0.0, 0.0, 0.0)),
   run_active_(false), group_count_start_(0), clips_height_(0.0), clips_voidfraction_(0.0),
   sums_step_(-1), dt_over_tau_step_(-1), dt_over_tau_max_(0.0),
   fix_uf_(NULL), fix_voidfraction_(NULL), fix_zbed_(NULL), fix_fpg_(NULL)
@@ -148,7 +136,7 @@ FixNearbedDrag::FixNearbedDrag(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 4; ++k) held_local_[k] = 0.0;
   frozen_clips_[0] = frozen_clips_[1] = 0.0;
   for (int k = 0; k < NSUMS; ++k) sums_[k] = 0.0;
-  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
+  stiffest_run_ = law::kNoStiffest;
   bed_settings_.z0 = 0.0;
   bed_settings_.bin_xy = 0.0;
   bed_settings_.slab_dz = 0.0;
@@ -733,7 +721,7 @@ void FixNearbedDrag::post_force(int)
 void FixNearbedDrag::begin_run()
 {
   clips_height_ = clips_voidfraction_ = 0.0;
-  stiffest_run_ = Stiffest{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
+  stiffest_run_ = law::kNoStiffest;
 }
 
 //- Collective: the velocity bound of the run, the stability with the A just evaluated, the size
@@ -770,7 +758,7 @@ void FixNearbedDrag::post_run()
   report_clips();
 
   // recorded at the steps that re-evaluate the drag under a limit: scheme explicit
-  const Stiffest worst = stiffest_global(stiffest_run_);
+  const law::Stiffest worst = stiffest_global(stiffest_run_);
   if (worst.ratio > law::stability_limits(scheme_).oscillating)
     warn_oscillating(worst, "during the run");
 }
@@ -1006,9 +994,7 @@ void FixNearbedDrag::apply_drag(Pass pass)
   bool oscillating = false, non_finite = false;
   double clips[2] = {0.0, 0.0};  // of this evaluation, held over the run by scheme frozen
   ChunkChecks checks;
-  const double relative_bound = velocity_bound_ - fluid_speed_;
-  checks.relative_bound2 = !checked_step ? HUGE_VAL
-                           : relative_bound > 0.0 ? relative_bound * relative_bound : 0.0;
+  checks.relative_bound2 = checked_step ? law::relative_bound2(bound_) : HUGE_VAL;
   checks.skip_held = !evaluate_all;
 
   for (int first = 0; first < nlocal; first += kChunk) {
@@ -1125,8 +1111,8 @@ void FixNearbedDrag::apply_frozen_drag(Pass pass)
   const double gravity[3] = {gravity_[0], gravity_[1], gravity_[2]};
   const double displaced_coeff = rho_f_ * M_PI / 6.0;
   const double *const *fpg = (fluid_ == FluidSource::Coupled) ? fix_fpg_->array_atom : NULL;
-  const double bound2 = (pass == Pass::Step && velocity_bound_ < HUGE_VAL)
-                        ? velocity_bound_ * velocity_bound_ : HUGE_VAL;
+  const double bound2 = (pass == Pass::Step && bound_.value < HUGE_VAL)
+                        ? bound_.value * bound_.value : HUGE_VAL;
   double drag_sum[3] = {0.0, 0.0, 0.0};
   bool bad_velocity = false;
   for (int i = 0; i < nlocal; ++i) {
@@ -1198,11 +1184,11 @@ void FixNearbedDrag::reject_bad_particle(int first, int last, Pass pass)
       stop_one(format("atom " TAGINT_FORMAT ": velocity (%g, %g, %g) is not finite", tag,
                       v[i][0], v[i][1], v[i][2]));
     const double speed = norm(v[i]);
-    if (pass == Pass::Step && speed > velocity_bound_)
+    if (pass == Pass::Step && speed > bound_.value)
       stop_one(format("atom " TAGINT_FORMAT " moves at |v| = %g, velocity (%g, %g, %g), beyond "
                       "the velocity bound %s at step " BIGINT_FORMAT ": the motion is unstable "
                       "(the time step may be too long for the contacts or the drag)", tag, speed,
-                      v[i][0], v[i][1], v[i][2], velocity_bound_text().c_str(),
+                      v[i][0], v[i][1], v[i][2], law::velocity_bound_text(bound_).c_str(),
                       update->ntimestep));
   }
 }
@@ -1223,144 +1209,82 @@ double FixNearbedDrag::dt_over_tau(int i) const
 long FixNearbedDrag::steps_held() const { return law::steps_held(scheme_, update->nsteps); }
 
 /* ----------------------------------------------------------------------
-   s = d ln A / d ln Re of particle i at the Re_p, h/D and eps of its last evaluation (central
-   difference; 0 at Re_p = 0): a Re-dependent A moves the explicit limits to (1 + s) dt/tau
+   s = d ln A / d ln Re of particle i at the Re_p, h/D and eps of its last evaluation
+   (law::law_slope): a Re-dependent A moves the explicit limits to (1 + s) dt/tau
 ------------------------------------------------------------------------- */
 
 double FixNearbedDrag::law_slope(int i) const
 {
-  const double re = state_[i][RE];
-  if (!(re > 0.0)) return 0.0;
   const double eps = (fluid_ == FluidSource::Coupled) ? fix_voidfraction_->vector_atom[i]
                                                       : eps_uniform_;
-  const double rel = 1e-3;
-  const double hd = state_[i][HD];
-  const double lo = law::correction(model_, hd, re * (1.0 - rel), eps, params_);
-  const double hi = law::correction(model_, hd, re * (1.0 + rel), eps, params_);
-  return std::log(hi / lo) / std::log((1.0 + rel) / (1.0 - rel));
+  return law::law_slope(model_, state_[i][HD], state_[i][RE], eps, params_);
 }
 
 //- The particle with the largest (1 + s) steps dt / tau on this rank; s only where it can matter.
-FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_local(long steps) const
+law::Stiffest FixNearbedDrag::stiffest_local(long steps) const
 {
-  Stiffest s = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, -1};
-  const double interval = update->dt * steps;
-  const double oscillating = law::stability_limits(scheme_).oscillating;
+  law::StiffestSearch search(update->dt * steps, law::stability_limits(scheme_).oscillating);
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!acts_on(atom->mask[i])) continue;
-    const double r = dt_over_tau(i) * steps;
-    const double r_max = law::stability_ratio(r, law::kSlopeMax);
-    if (!(r_max > s.ratio)) continue;
-    // below the lower limit whatever s is, nothing is reported: the law is not evaluated again
-    // (every run start of a coupled run comes here)
-    const double slope = (r_max > oscillating) ? law::stability_ratio(1.0, law_slope(i)) - 1.0
-                                               : 0.0;
-    const double ratio = law::stability_ratio(r, slope);
-    if (ratio > s.ratio)
-      s = Stiffest{r, interval / r, state_[i][ACORR], slope, state_[i][RE], ratio, atom->tag[i], i};
+    search.offer(dt_over_tau(i) * steps, state_[i][ACORR], state_[i][RE], atom->tag[i], i,
+                 [this, i] { return law_slope(i); });
   }
-  return s;
+  return search.stiffest();
 }
 
 //- The stiffest particle over all ranks (collective): MAXLOC, then its owner broadcasts it.
-FixNearbedDrag::Stiffest FixNearbedDrag::stiffest_global(const Stiffest &local)
+law::Stiffest FixNearbedDrag::stiffest_global(const law::Stiffest &local)
 {
   struct { double value; int rank; } mine = {local.ratio, comm->me}, top;
   MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   double buf[7] = {local.dt_over_tau, local.tau, local.a, local.slope, local.re, local.ratio,
                    static_cast<double>(local.tag)};
   MPI_Bcast(buf, 7, MPI_DOUBLE, top.rank, world);
-  return Stiffest{buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], static_cast<tagint>(buf[6]), -1};
-}
-
-//- "dt/tau = r" (held "N dt/tau"), and with s > 0 what s makes of it.
-std::string FixNearbedDrag::ratio_text(const Stiffest &s, const char *held) const
-{
-  if (!(s.slope > 0.0)) return format("%s = %g", held, s.dt_over_tau);
-  return format("%s = %g and, with s = d ln A/d ln Re = %g at Re_p = %g, (1 + s) %s = %g", held,
-                s.dt_over_tau, s.slope, s.re, held, s.ratio);
+  return law::Stiffest{buf[0], buf[1], buf[2], buf[3], buf[4], buf[5],
+                       static_cast<long long>(buf[6]), -1};
 }
 
 //- A step with dt/tau beyond the oscillation limit: stop if the stiffest particle is unstable,
 //  else keep it for the warning at the run's end.
 void FixNearbedDrag::stop_or_record_stiff()
 {
-  const Stiffest s = stiffest_local(1);
-  const law::StabilityLimits limits = law::stability_limits(scheme_);
-  if (law::classify(s.ratio, limits) != law::Stability::Unstable) {
+  const law::Stiffest s = stiffest_local(1);
+  if (law::classify(s.ratio, law::stability_limits(scheme_)) != law::Stability::Unstable) {
     if (s.ratio > stiffest_run_.ratio) stiffest_run_ = s;
     return;
   }
   const double none[3] = {NAN, NAN, NAN};
   const double *v = (s.index >= 0) ? atom->v[s.index] : none;
-  stop_one(format("the explicit drag is unstable at step " BIGINT_FORMAT ": atom " TAGINT_FORMAT
-                  " has tau = m/(3 pi mu D A) = %g (A = %g), dt = %g gives %s, not below the "
-                  "limit %g of the scheme; velocity (%g, %g, %g); a stable time step is below %g",
-                  update->ntimestep, s.tag, s.tau, s.a, update->dt,
-                  ratio_text(s, "dt/tau").c_str(), limits.unstable, v[0], v[1], v[2],
-                  limits.unstable * s.tau / (1.0 + s.slope)));
+  stop_one(law::unstable_step_message(scheme_, s, update->ntimestep, update->dt, v));
 }
 
 void FixNearbedDrag::check_stability_at_run_start()
 {
   const long steps = steps_held();
-  const Stiffest s = stiffest_global(stiffest_local(steps));
-  const law::StabilityLimits limits = law::stability_limits(scheme_);
-  // the interval the limit allows: limit tau/(1 + s)
-  const double stable = limits.unstable * s.tau / (1.0 + s.slope);
-  switch (law::classify(s.ratio, limits)) {
-    case law::Stability::Unstable: {
-      std::string msg;
-      if (scheme_ == law::Scheme::Frozen)
-        msg = format("the frozen drag is unstable: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D "
-                     "A) = %g (A = %g), the run of N = %ld steps of dt = %g holds it for N dt = "
-                     "%g: %s, not below the limit %g of the scheme; a stable run is shorter than "
-                     "%g", s.tag, s.tau, s.a, steps, update->dt, steps * update->dt,
-                     ratio_text(s, "N dt/tau").c_str(), limits.unstable, stable);
-      else
-        msg = format("the %s drag is unstable: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D A) "
-                     "= %g (A = %g), dt = %g gives %s, not below the limit %g of the scheme; a "
-                     "stable time step is below %g", law::scheme_name(scheme_), s.tag, s.tau, s.a,
-                     update->dt, ratio_text(s, "dt/tau").c_str(), limits.unstable, stable);
-      error->fix_error(FLERR, this, msg.c_str());
+  const law::Stiffest s = stiffest_global(stiffest_local(steps));
+  switch (law::classify(s.ratio, law::stability_limits(scheme_))) {
+    case law::Stability::Unstable:
+      error->fix_error(FLERR, this, law::unstable_message(scheme_, s, steps, update->dt).c_str());
       break;
-    }
     case law::Stability::Oscillating: warn_oscillating(s, "at the run's start"); break;
     case law::Stability::Monotone: break;
   }
 }
 
-void FixNearbedDrag::warn_oscillating(const Stiffest &s, const char *when)
+void FixNearbedDrag::warn_oscillating(const law::Stiffest &s, const char *when)
 {
   // once per interval held (the time step, or frozen's run length), not at every run
   const long steps = steps_held();
   const double interval = steps * update->dt;
   if (interval == warned_interval_) return;
   warned_interval_ = interval;
-  const law::StabilityLimits limits = law::stability_limits(scheme_);
-  const double monotone = limits.oscillating * s.tau / (1.0 + s.slope);
-  const char *factor = (s.slope > 0.0) ? "(1 + s) " : "";
-  if (scheme_ == law::Scheme::Frozen)
-    warn(format("the frozen drag oscillates %s: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D A) "
-                "= %g (A = %g), the run of N = %ld steps of dt = %g holds it for N dt = %g: %s, "
-                "above the limit %g: its velocity relative to the fluid changes sign every run "
-                "(unstable from %sN dt/tau = %g); a monotone run is shorter than %g",
-                when, s.tag, s.tau, s.a, steps, update->dt, interval,
-                ratio_text(s, "N dt/tau").c_str(), limits.oscillating, factor, limits.unstable,
-                monotone));
-  else
-    warn(format("the explicit drag oscillates %s: atom " TAGINT_FORMAT " has tau = m/(3 pi mu D "
-                "A) = %g (A = %g), dt = %g gives %s, above the limit %g: its velocity relative to "
-                "the fluid changes sign every step (unstable from %sdt/tau = %g); a monotone time "
-                "step is below %g", when, s.tag, s.tau, s.a, update->dt,
-                ratio_text(s, "dt/tau").c_str(), limits.oscillating, factor, limits.unstable,
-                monotone));
+  warn(law::oscillating_message(scheme_, s, steps, update->dt, when));
 }
 
 /* ----------------------------------------------------------------------
-   the velocity bound of a run: vmax if given, else kVelocityBoundFactor times the sum of the
-   largest fluid speed, the largest Stokes settling speed (m g + |F_pg|)/(3 pi mu D) and the
-   largest particle speed of the group at the setup; none when that sum is zero
+   the velocity bound of a run (law::velocity_bound): vmax if given, else a multiple of the sum
+   of the largest fluid speed, the largest Stokes settling speed (m g + |F_pg|)/(3 pi mu D) and
+   the largest particle speed of the group at the setup
 ------------------------------------------------------------------------- */
 
 void FixNearbedDrag::update_velocity_bound()
@@ -1389,20 +1313,7 @@ void FixNearbedDrag::update_velocity_bound()
   }
   double scales[3];
   MPI_Allreduce(local, scales, 3, MPI_DOUBLE, MPI_MAX, world);
-  fluid_speed_ = scales[0];
-  settling_speed_ = scales[1];
-  particle_speed_ = scales[2];
-  const double sum = fluid_speed_ + settling_speed_ + particle_speed_;
-  if (vmax_given_ > 0.0) velocity_bound_ = vmax_given_;
-  else velocity_bound_ = (sum > 0.0) ? kVelocityBoundFactor * sum : HUGE_VAL;
-}
-
-std::string FixNearbedDrag::velocity_bound_text() const
-{
-  if (vmax_given_ > 0.0) return format("vmax = %g (keyword vmax)", velocity_bound_);
-  return format("vmax = %g = %g x (fluid speed %g + settling speed %g + particle speed %g at the "
-                "run's start)", velocity_bound_, kVelocityBoundFactor, fluid_speed_,
-                settling_speed_, particle_speed_);
+  bound_ = law::velocity_bound(vmax_given_, scales[0], scales[1], scales[2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -1435,7 +1346,7 @@ double FixNearbedDrag::compute_vector(int n)
     }
     return dt_over_tau_max_;
   }
-  return velocity_bound_;
+  return bound_.value;
 }
 
 /* ----------------------------------------------------------------------

@@ -3,10 +3,11 @@
 
    Near-bed corrected fluid drag on every particle of the group, from the fluid velocity at the
    particle centre and the particle's height above the local bed, with the standard and hindered
-   laws beside it. The laws live in nearbed_drag_law.h and the time integration (schemes
-   explicit, frozen, exponential, and their stability limits) in nearbed_drag_scheme.h; this
-   fix gathers and checks the inputs, applies the force and keeps the per-particle drag impulse
-   that the coupling reads and resets.
+   laws beside it. The laws live in nearbed_drag_law.h, the time integration (schemes
+   explicit, frozen, exponential, and their stability limits) in nearbed_drag_scheme.h and the
+   stability checks (the stiffest particle, the velocity bound, their messages) in
+   nearbed_stability.h; this fix gathers and checks the inputs, applies the force and keeps the
+   per-particle drag impulse that the coupling reads and resets.
 
    Doc page: doc/fix_nearbed_drag.txt (every error and warning of the fix is listed there)
 ---------------------------------------------------------------------- */
@@ -24,6 +25,7 @@ FixStyle(nearbed/drag,FixNearbedDrag)
 #include "nearbed_drag_law.h"
 #include "nearbed_drag_scheme.h"
 #include "nearbed_bed_surface.h"
+#include "nearbed_stability.h"
 #include <functional>
 #include <set>
 #include <string>
@@ -187,16 +189,6 @@ class FixNearbedDrag : public Fix {
     int held;                // out: how many
   };
 
-  //- The particle with the largest stability ratio (1 + s) T/tau, T the interval its drag is
-  //  held (dt, or the run's length with scheme frozen), s = d ln A/d ln Re at its Re_p
-  //  (nearbed_drag_scheme.h): T/tau, tau, A, s (clipped as in the ratio), Re_p, the ratio, its
-  //  tag and local index (-1 when not known here).
-  struct Stiffest {
-    double dt_over_tau, tau, a, slope, re, ratio;
-    tagint tag;
-    int index;
-  };
-
   // settings
   nearbed::drag::Model model_;
   nearbed::drag::Parameters params_;
@@ -239,11 +231,11 @@ class FixNearbedDrag : public Fix {
 
   // per run: the velocity bound and its parts, the group's size at the setup, the clips, the
   // stiffest particle of an oscillating step
-  double velocity_bound_, fluid_speed_, settling_speed_, particle_speed_;
+  nearbed::drag::VelocityBound bound_;
   bool run_active_;
   bigint group_count_start_;
   double clips_height_, clips_voidfraction_;
-  Stiffest stiffest_run_;
+  nearbed::drag::Stiffest stiffest_run_;
 
   // per step: total drag on this rank, reduced on demand with the clip counts and the held
   // particles, and dt/tau max
@@ -301,14 +293,12 @@ class FixNearbedDrag : public Fix {
   double dt_over_tau(int i) const;
   double law_slope(int i) const;
   long steps_held() const;
-  Stiffest stiffest_local(long steps) const;
-  Stiffest stiffest_global(const Stiffest &local);
+  nearbed::drag::Stiffest stiffest_local(long steps) const;
+  nearbed::drag::Stiffest stiffest_global(const nearbed::drag::Stiffest &local);
   void stop_or_record_stiff();
   void check_stability_at_run_start();
-  void warn_oscillating(const Stiffest &s, const char *when);
-  std::string ratio_text(const Stiffest &s, const char *held) const;
+  void warn_oscillating(const nearbed::drag::Stiffest &s, const char *when);
   void update_velocity_bound();
-  std::string velocity_bound_text() const;
   void report_clips();
 
   // messages: the fix's prefix, error from one rank (also on ranks without a screen), warning

@@ -16,6 +16,12 @@ target_compile_options(test_drag_batch PRIVATE -O2)
 target_link_libraries(test_drag_batch PRIVATE GTest::gtest_main mvec)
 gtest_discover_tests(test_drag_batch PROPERTIES LABELS "unit")
 
+add_executable(test_stability unit/test_stability.cpp
+               ${PROJECT_SOURCE_DIR}/liggghts_src/nearbed_stability.cpp)
+target_include_directories(test_stability PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_src)
+target_link_libraries(test_stability PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_stability PROPERTIES LABELS "unit")
+
 # The bed-surface estimator reduces over MPI: its test has its own main with MPI_Init.
 add_executable(test_bed_surface unit/test_bed_surface.cpp
                ${PROJECT_SOURCE_DIR}/liggghts_src/nearbed_bed_surface.cpp)
