@@ -3,10 +3,11 @@
 
    Near-bed corrected fluid drag on every particle of the group, from the fluid velocity at the
    particle centre and the particle's height above the local bed, with the standard and hindered
-   laws beside it. The laws live in nearbed_drag_law.h and the time integration (schemes
-   explicit, frozen, exponential, and their stability limits) in nearbed_drag_scheme.h; this
-   fix gathers and checks the inputs, applies the force and keeps the per-particle drag impulse
-   that the coupling reads and resets.
+   laws beside it. The laws live in nearbed_drag_law.h, the time integration (schemes
+   explicit, frozen, exponential, and their stability limits) in nearbed_drag_scheme.h and the
+   stability checks (the stiffest particle, the velocity bound, their messages) in
+   nearbed_stability.h; this fix gathers and checks the inputs, applies the force and keeps the
+   per-particle drag impulse that the coupling reads and resets.
 
    Doc page: doc/fix_nearbed_drag.txt (every error and warning of the fix is listed there)
 ---------------------------------------------------------------------- */
@@ -24,6 +25,8 @@ FixStyle(nearbed/drag,FixNearbedDrag)
 #include "nearbed_drag_law.h"
 #include "nearbed_drag_scheme.h"
 #include "nearbed_bed_surface.h"
+#include "nearbed_stability.h"
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -142,6 +145,40 @@ class FixNearbedDrag : public Fix {
     bool whole;
   };
 
+  //- Where a number goes: a double, or an int (a whole number)
+  struct Target {
+    Target() : real(NULL), whole(NULL) {}
+    Target(double *p) : real(p), whole(NULL) {}
+    Target(int *p) : real(NULL), whole(p) {}
+    double *real;
+    int *whole;
+  };
+
+  //- A keyword followed by numbers: its name as the messages give it ("fluid uniform" for the
+  //  values after a source), how many, what the message of missing values expects (NULL: the
+  //  rule's text), and each value's rule and target.
+  struct NumbersKeyword {
+    const char *name;
+    int arity;
+    const char *expected;
+    NumberRule rule[3];
+    Target target[3];
+  };
+
+  //- A keyword followed by a word of a list (model, scheme, the source of fluid and bed): what
+  //  the message of a missing word expects, what an unknown word is ("model" ...) and the list
+  //  that message gives, the words, and what the k-th word selects. The values a source takes
+  //  are the numbers keyword "<keyword> <word>".
+  struct WordKeyword {
+    const char *name;
+    std::string missing;
+    const char *what;
+    std::string expected;
+    const char *const *words;
+    int count;
+    std::function<void(int)> select;
+  };
+
   //- What pass 1 found in a chunk: any invalid input or relative speed beyond the bound (the
   //  velocity bound minus the largest fluid speed, squared), and the clips.
   struct ChunkChecks {
@@ -150,16 +187,6 @@ class FixNearbedDrag : public Fix {
     int clips_height, clips_voidfraction;
     bool skip_held;          // in: leave out the particles whose drag is held (into batch_held_)
     int held;                // out: how many
-  };
-
-  //- The particle with the largest stability ratio (1 + s) T/tau, T the interval its drag is
-  //  held (dt, or the run's length with scheme frozen), s = d ln A/d ln Re at its Re_p
-  //  (nearbed_drag_scheme.h): T/tau, tau, A, s (clipped as in the ratio), Re_p, the ratio, its
-  //  tag and local index (-1 when not known here).
-  struct Stiffest {
-    double dt_over_tau, tau, a, slope, re, ratio;
-    tagint tag;
-    int index;
   };
 
   // settings
@@ -204,11 +231,11 @@ class FixNearbedDrag : public Fix {
 
   // per run: the velocity bound and its parts, the group's size at the setup, the clips, the
   // stiffest particle of an oscillating step
-  double velocity_bound_, fluid_speed_, settling_speed_, particle_speed_;
+  nearbed::drag::VelocityBound bound_;
   bool run_active_;
   bigint group_count_start_;
   double clips_height_, clips_voidfraction_;
-  Stiffest stiffest_run_;
+  nearbed::drag::Stiffest stiffest_run_;
 
   // per step: total drag on this rank, reduced on demand with the clip counts and the held
   // particles, and dt/tau max
@@ -226,6 +253,7 @@ class FixNearbedDrag : public Fix {
 
   // parsing and checking of the arguments
   void parse_arguments(int narg, char **arg);
+  int read_numbers(const NumbersKeyword &keyword, int iarg, int narg, char **arg);
   void check_settings();
   void require_args(int iarg, int count, int narg, const char *keyword, const char *expected);
   double number(const char *text, const char *keyword, const NumberRule &rule);
@@ -265,14 +293,12 @@ class FixNearbedDrag : public Fix {
   double dt_over_tau(int i) const;
   double law_slope(int i) const;
   long steps_held() const;
-  Stiffest stiffest_local(long steps) const;
-  Stiffest stiffest_global(const Stiffest &local);
+  nearbed::drag::Stiffest stiffest_local(long steps) const;
+  nearbed::drag::Stiffest stiffest_global(const nearbed::drag::Stiffest &local);
   void stop_or_record_stiff();
   void check_stability_at_run_start();
-  void warn_oscillating(const Stiffest &s, const char *when);
-  std::string ratio_text(const Stiffest &s, const char *held) const;
+  void warn_oscillating(const nearbed::drag::Stiffest &s, const char *when);
   void update_velocity_bound();
-  std::string velocity_bound_text() const;
   void report_clips();
 
   // messages: the fix's prefix, error from one rank (also on ranks without a screen), warning
