@@ -87,7 +87,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "")
 add_library(liggghts_obj OBJECT ${LIGGGHTS_SOURCES})
 set_target_properties(liggghts_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Upstream's flags with -O3: the same trajectories to the bit as -O2 (no fast-math), and a pair
-# kernel as fast as the packaged LIGGGHTS' (docs/benchmarks.md).
+# kernel as fast as the packaged LIGGGHTS' (docs/bench_cost.md, "Build flags").
 set(NEARBED_LIGGGHTS_CXX_FLAGS "-O3 -funroll-loops -fstrict-aliasing" CACHE STRING
     "Optimisation flags of the LIGGGHTS sources")
 separate_arguments(_liggghts_flags UNIX_COMMAND "${NEARBED_LIGGGHTS_CXX_FLAGS}")

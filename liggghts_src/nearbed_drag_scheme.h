@@ -48,7 +48,7 @@
    The limits live here, named once: the fix checks (1 + s) steps_held(scheme, N) dt / tau
    against stability_limits(scheme), s = d ln A / d ln Re at the particle's Re_p taken in
    [0, kSlopeMax] (stability_ratio()). The stability map of `nearbed bench stability`
-   (docs/benchmarks.md) measured the explicit and frozen onsets there: with standard at
+   (docs/bench_stability.md) measured the explicit and frozen onsets there: with standard at
    Re_p = 100 (s = 0.50) the velocity oscillates from dt/tau = 0.92 ((1 + s) dt/tau = 1.37) and
    is left in a 2-cycle that does not decay at dt/tau = 1.38 ((1 + s) dt/tau = 2.06), where
    dt/tau alone is below both limits.

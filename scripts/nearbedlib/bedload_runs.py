@@ -14,7 +14,7 @@ STATE_SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875,
                 0.0625, 0.5625, 0.3125, 0.8125, 0.1875, 0.6875, 0.4375, 0.9375)
 
 # The case's defaults before cells of 1 D (2 D x 2 D x 1 D cells, a DEM step of 1e-5 s, 50 DEM
-# steps per fluid step, 5 for the hindered laws: docs/benchmarks.md, "Run time against error").
+# steps per fluid step, 5 for the hindered laws: docs/bench_accuracy.md, "Result and recommended settings").
 # The Shields sweep and the coupling, skip and packed-bed benchmarks were measured with them and
 # pass them, so that a new point is comparable with the committed ones.
 HINDERED_MODELS = ("ewy", "difelice")

@@ -1,5 +1,5 @@
 """What skipping what the scene does not need buys in the coupled bedload case: speed-up and change
-of the transport rate of each switch (docs/benchmarks.md, "Skipping what a scene does not need").
+of the transport rate of each switch (docs/bench_skips.md).
 
 Each configuration runs a copy of cases/bedload from its saved bed with its Allrun (-end, -model,
 -np, and the settings the table was measured with: bedload_runs.former_defaults, cells of
@@ -18,7 +18,7 @@ steps (the solver's record), and the transport rate q = sum(V_p u_p) / (Lx Ly) o
 the frames of the second half of the run. The speed-up is the reference's time over the run's;
 the change of q is relative to the reference's q. Runs are interleaved over --rounds.
 
-    /usr/bin/python3 scripts/nearbed bench skips                           # docs/benchmarks.md
+    /usr/bin/python3 scripts/nearbed bench skips                           # docs/bench_skips.md
     /usr/bin/python3 scripts/nearbed bench skips --end 0.02 --np 1 --switches static   # smoke
 """
 import math

@@ -60,7 +60,7 @@ Classes, the first that applies (CLASSES, classify()):
 The default grid (SWEEP, 1056 runs) took 22 minutes on 2 cores with another sweep running on
 both; --full (FULL, 6270 runs) is for a quiet machine. The map is data/stability_map.csv and
 .png; data/stability_map.md holds its tables: where each scheme fails and the fix's and the
-coupling's checks against the map (docs/benchmarks.md).
+coupling's checks against the map (docs/bench_stability.md).
 """
 import argparse
 import concurrent.futures

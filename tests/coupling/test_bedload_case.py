@@ -4,7 +4,7 @@ fresh bed: Ouriemi, Aussillous & Guazzelli 2009; Charru, Mouilleron & Eiff 2004)
 run no grain is lost, the grains' volume in the void fraction is theirs every step, the fluid
 receives minus the grains' drag impulse (the last step's open part aside), and the transport
 rate vanishes: below 1 % of the rate the same case gives at Shields number 0.3 (6.2e-6 m^2/s
-on its defaults, the mean of 16 initial states: docs/benchmarks.md, "Run time against error")."""
+on its defaults, the mean of 16 initial states: docs/bench_accuracy.md, "The bedload case: error")."""
 import math
 import os
 import shutil

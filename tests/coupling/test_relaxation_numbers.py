@@ -3,7 +3,7 @@ holds the particles' dt_f 3 pi mu D A / m (relaxation) and the fluid's,
 dt_f sum(3 pi mu D A)/(rho_f eps V), the largest over the cells (fluid_relaxation). One sphere
 wholly in its cell (voidFraction centre, no smoothing) gives the ratio of the two exactly:
 m / (rho_f (V - V_p)). The explicit source warns beyond the fluid limit 5 (the stability map,
-docs/benchmarks.md), the semi-implicit one, which takes that relaxation implicitly, does not."""
+docs/bench_stability.md), the semi-implicit one, which takes that relaxation implicitly, does not."""
 import math
 
 import numpy as np

@@ -186,7 +186,7 @@ def slope_of(law, re, rel=1e-3):
 @pytest.mark.parametrize("ratio", [0.8, 1.5])
 def test_re_dependent_law_is_checked_with_one_plus_s(tmp_path, ratio):
     """A law whose A grows with Re moves the explicit limits from dt/tau to (1 + s) dt/tau,
-    s = d ln A/d ln Re (nearbed_drag_scheme.h; the stability map, docs/benchmarks.md). A sphere
+    s = d ln A/d ln Re (nearbed_drag_scheme.h; the stability map, docs/bench_stability.md). A sphere
     at Re_p = 100 in the standard law (s = 0.496): dt/tau = 0.8 is monotone for a constant A but
     (1 + s) dt/tau = 1.2 oscillates (the warning); dt/tau = 1.5 gives 2.24, beyond the limit 2
     (the error before anything is output, and the stable step 2 tau/(1 + s))."""

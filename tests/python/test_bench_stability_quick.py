@@ -1,4 +1,4 @@
-"""Smoke test of `nearbed bench stability --quick` (docs/benchmarks.md, "Stability map"): the
+"""Smoke test of `nearbed bench stability --quick` (docs/bench_stability.md): the
 command runs a few LIGGGHTS runs of each DEM scenario (and, with nearbedFoam, a few coupled
 runs) and writes the CSV, the map and its tables. The classes checked are those that linear
 theory fixes for a constant drag coefficient (nearbed_drag_scheme.h): the explicit and frozen

@@ -26,7 +26,7 @@ namespace
 {
 
 
-// Documented limits of the printed checks (docs/coupling.md, docs/benchmarks.md), shared with
+// Documented limits of the printed checks (docs/coupling.md, docs/bench_stability.md), shared with
 // fix nearbed/drag and Python
 using nearbed::exchange::kCellParticleVolumeLimit;
 
