@@ -125,7 +125,7 @@ MESSAGES = {
                "start: atom 1 has tau = m/(3 pi mu D A) = 0.147222 (A = 1)",
     "relaxation": "    relaxation number 32 > 10: particles relax within one fluid step to a "
                   "fluid velocity frozen over it, and beyond this limit the coupled relaxation "
-                  "oscillated in the stability map (docs/benchmarks.md)",
+                  "oscillated in the stability map (docs/bench_stability.md)",
     "fluid_relaxation": "    fluid relaxation number 2.5 > 1: with momentumSource explicit the "
                         "fluid's relaxation towards its particles overshoots within a fluid step",
 }

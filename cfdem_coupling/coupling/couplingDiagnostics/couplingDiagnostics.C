@@ -254,7 +254,7 @@ void Foam::couplingDiagnostics::printChecks(const checkState& s)
             << kRelaxationLimit << ": particles relax within one fluid step "
             << "to a fluid velocity frozen over it, and beyond this limit "
             << "the coupled relaxation oscillated in the stability map "
-            << "(docs/benchmarks.md)" << endl;
+            << "(docs/bench_stability.md)" << endl;
     }
     if (explicitSource && maxFluidRelaxation_ > kFluidRelaxationLimit)
     {
