@@ -183,3 +183,17 @@ def test_resume_from_an_earlier_write_keeps_each_step_once(tmp_path):
     for d in sorted(os.listdir(base), key=float):
         times += list(np.loadtxt(os.path.join(base, d, "gradP.dat"), comments="#", ndmin=2)[:, 0])
     np.testing.assert_allclose(times, DT_F * np.arange(1, 61), rtol=0, atol=1e-9)
+
+
+def test_bed_of_another_density_is_refused(tmp_path):
+    """A grain density changed in DEM/grains.include (rhop) with the saved bed made at another
+    one: Allrun refuses the bed, naming both, before anything runs."""
+    case = copy(tmp_path)
+    grains = os.path.join(case, "DEM", "grains.include")
+    text = open(grains).read()
+    open(grains, "w").write(text.replace("variable rhop        index 2500", "variable rhop        index 2600"))
+    out = allrun(case, "-end", 0.01, check=False)
+    assert out.returncode != 0
+    assert ("Allrun: 963 grains of DEM/bed/small.data have a density other than rho_p = 2600 "
+            "kg/m^3 of DEM/grains.include (e.g. 2500): make the bed again with these settings "
+            "(DEM/makebed --force) or set rhop back" in out.stdout), out.stdout[-2000:]
