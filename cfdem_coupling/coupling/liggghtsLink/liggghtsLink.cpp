@@ -310,6 +310,14 @@ void liggghtsLink::writeRestart(const std::string& file)
 
 void liggghtsLink::run(long nSteps)
 {
+    // Every run writes its first and last step to the log: the coupling's runs of a few steps
+    // would fill it with them (about 700 bytes a fluid step). The log keeps the runs that set
+    // up (the first, and the first after a restart) and those that reach a thermo step of the
+    // script (thermo N, N > 0; every run with a thermo of another kind)
+    FILE* log = lmp_->logfile;
+    const long long every = lmp_->output->thermo_every;
+    const long long from = lmp_->update->ntimestep;
+    if (!firstRun_ && every > 0 && from/every == (from + nSteps)/every) lmp_->logfile = nullptr;
     if (quietScreen_) lmp_->screen = static_cast<FILE*>(quietScreen_);
     if (firstRun_ && fix_->forces_held())
     {
@@ -326,6 +334,7 @@ void liggghtsLink::run(long nSteps)
     const std::string cmd =
         "run " + std::to_string(nSteps) + (firstRun_ ? "" : " pre no post no");
     inDirectory([&]() { lmp_->input->one(cmd.c_str()); });
+    lmp_->logfile = log;
     if (quietScreen_)
     {
         fflush(lmp_->screen);
