@@ -165,16 +165,13 @@ int main(int argc, char *argv[])
             coupling->afterFluid();
         }
 
-        // drive flowRate: the gradient of this step, logged and kept for a
-        // restart
+        // the last step is written whatever the write interval; then the
+        // drive's state (drive flowRate: the gradient of this step, logged,
+        // and kept for a restart at a write time), and last the coupling's
+        // DEM restart of a written time, which makes the time complete
+        const bool written =
+            nearbedCoupling::endsRun(runTime) ? runTime.writeNow() : runTime.write();
         drive.recordStep();
-
-        // the last step is written whatever the write interval (Time::run()'s
-        // test); the coupling's DEM restart of a written time is put in
-        // place after its fields
-        const bool lastStep =
-            runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
-        const bool written = lastStep ? runTime.writeNow() : runTime.write();
         if (coupling.valid()) coupling->written(written);
 
         // couplingInterval adaptive: the coupling's next step, a whole number

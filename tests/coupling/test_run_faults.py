@@ -4,6 +4,7 @@ damaged DEM restart, an error in the DEM script, a DEM log or folder that cannot
 a solver without WM_PROJECT_DIR stop with a message that names the file, the command or the
 variable, and what to do."""
 import os
+import re
 import signal
 import subprocess
 import time
@@ -169,10 +170,18 @@ def test_solver_without_wm_project_dir(tmp_path):
 def test_resume_from_an_earlier_write_keeps_each_step_once(tmp_path):
     """A run resumed from a write before its last (the later ones removed) at a fixed flow rate
     (-top 1: the drive's gradient log gradP.dat): the segments of the coupling record and of the
-    drive's log, read in order, hold every step once, up to the new end."""
+    drive's log, read in order, hold every step once, up to the new end; a run's end written
+    alone holds the drive's state."""
     case = copy(tmp_path)
     allrun(case, "-top", 1, "-end", 0.01)
     allrun(case, "-top", 1, "-end", 0.02)
+    # 0.02 s is the end alone of that run (its write interval counts from 0.01): the drive's
+    # gradient is written with the end, the one gradP.dat logs at that step
+    state = open(os.path.join(case, "CFD", "0.02", "uniform", "channelDriveProperties")).read()
+    gradp = float(re.search(r"^gradP\s+(\S+);", state, flags=re.M).group(1))
+    logged = np.loadtxt(os.path.join(case, "CFD", "postProcessing", "channelDrive", "0.01",
+                                     "gradP.dat"), comments="#", ndmin=2)
+    assert abs(logged[-1, 0] - 0.02) < 1e-12 and gradp == logged[-1, 1]
     for path in (os.path.join(case, "CFD", "0.02"), os.path.join(case, "DEM", "restart", "0.02.restart")):
         subprocess.run(["rm", "-rf", path], check=True)
     allrun(case, "-top", 1, "-end", 0.03)

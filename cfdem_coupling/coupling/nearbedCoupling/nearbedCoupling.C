@@ -14,11 +14,8 @@
 #include "recordSegments.H"
 #include "nearbed_exchange.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <sys/statvfs.h>
-#include <unistd.h>
 #include <cstdio>
 #include <stdexcept>
 
@@ -729,18 +726,18 @@ void Foam::nearbedCoupling::afterFluid()
     }
 }
 
-bool Foam::nearbedCoupling::endsRun() const
+bool Foam::nearbedCoupling::endsRun(const Time& runTime)
 {
     // Time::run()'s test, after the time has been advanced
     return
-        runTime_.value()
-     >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+        runTime.value()
+     >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
 }
 
 
 bool Foam::nearbedCoupling::writesNow() const
 {
-    return runTime_.writeTime() || endsRun();
+    return runTime_.writeTime() || endsRun(runTime_);
 }
 
 

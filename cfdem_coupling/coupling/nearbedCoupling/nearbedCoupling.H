@@ -195,8 +195,9 @@ public:
     void afterFluid();
 
     //- Whether the step that ends at the current time is the run's last:
-    //  it is written whatever the write interval
-    bool endsRun() const;
+    //  it is written whatever the write interval (the solver's test too,
+    //  with or without a coupling)
+    static bool endsRun(const Time& runTime);
 
     //- After the solver has written the fields of a write time (or failed
     //  to): the DEM restart of that time, written in evolve(), is renamed
