@@ -11,7 +11,7 @@ import subprocess
 from . import (bed, bench_accuracy, bench_coupling, bench_foam, bench_liggghts, bench_skips,
                bench_step_cost,
                bench_stability, case_settings, channel, ensemble, environment, foam_case,
-               resolved_cli, study_filter, study_fixed_particle, study_pressure_force,
+               resolved_cli, study_experiment, study_filter, study_fixed_particle, study_pressure_force,
                study_settling, sweep_bedload, transport_report, validate)
 
 
@@ -131,6 +131,8 @@ DOCUMENTED_COMMANDS = (
      "the coupled drag on a fixed sphere near the bed against the resolved reference"),
     ("study", "filter", study_filter,
      "the coupled answer over the cells with the particle filter: fixed sphere, bedload q"),
+    ("study", "experiment", study_experiment,
+     "a laminar experiment (Allrun -experiment) against the case, one change at a time"),
     ("study", "pressure-force", study_pressure_force,
      "the fluctuating pressure's force on the grains of a coupled bedload run"),
     (None, "couple-interval", case_settings,

@@ -183,6 +183,22 @@ def measures(zc, phi_frames, grains, fluid_rates, z_floor, z_top, lid, d, nu, s,
     return {PREFIX + k: v for k, v in out.items()}
 
 
+# The experiments as Biegert et al. (2017) tabulate them: Re_b and h_f/D (+- R_p) with Sh and
+# its +- (Table 4, "Exp."), and the measured q_v/q_f as mean - sd, mean, mean + sd over the
+# averaging time (Table 5). Sh of A1 and A2 is not eq. 31 of their Re_b and h_f (0.230:
+# docs/transport.md); it is given as tabulated.
+EXPERIMENTS = {
+    "aussillous2013-A1": dict(Re_b=0.301, h_f_D=7.05, Sh=0.24, Sh_band=0.03,
+                              q_v_over_q_f=(5e-3, 1.2e-2, 1.9e-2)),
+    "aussillous2013-A2": dict(Re_b=0.402, h_f_D=8.15, Sh=0.24, Sh_band=0.03,
+                              q_v_over_q_f=(5e-3, 1.1e-2, 1.6e-2)),
+    "aussillous2013-A9": dict(Re_b=1.01, h_f_D=10.29, Sh=0.37, Sh_band=0.04,
+                              q_v_over_q_f=(4.87e-3, 8.20e-3, 1.15e-2)),
+    "aussillous2013-A10": dict(Re_b=1.15, h_f_D=11.27, Sh=0.35, Sh_band=0.03,
+                               q_v_over_q_f=(5.17e-3, 7.04e-3, 8.91e-3)),
+}
+
+
 # what the report prints and transport_experiments.csv lists: (key, its error's key or None,
 # the definition and its source)
 SOURCE = "Biegert, Vowinckel & Meiburg (2017), J. Comput. Phys. 340"

@@ -35,7 +35,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-mesh NXxNYxNZ] [-voidfraction centre|divided] [-shift D] [-filter D] "
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
-         "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-selfinduced none|stokeslet]")
+         "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-selfinduced none|stokeslet] "
+         "[-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
@@ -75,6 +76,7 @@ BAD_OPTIONS = [
     ("-selfinduced", "stokes", "none or stokeslet (the grains' own disturbance taken out of the "
                                "velocity they read: docs/coupling.md, \"The particle's own "
                                "disturbance\")"),
+    ("-only", "mesh", "bed (make the bed of the settings and stop)"),
     ("-filter", "-1", FILTER),
     ("-filter", "wide", FILTER),
     ("-filterheight", "100", FILTER),
@@ -99,6 +101,16 @@ def test_stokeslet_needs_the_filter(case):
         "the bed only through the filter's kernel; without it, it is the cells' estimate for "
         "isolated grains, which rocks the packed bed (docs/coupling.md, \"The particle's own "
         "disturbance\"): give -filter D as well (e.g. -filter 2)\n")
+
+
+def test_only_bed_stops_once_the_bed_is_there(case):
+    """-only bed makes the settings' bed if it is missing and stops: with the committed bed
+    it says so, and nothing of a run (mesh, fields, logs) is written."""
+    out = allrun(case, "-only", "bed")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines()[-1] == "Allrun: -only bed: DEM/bed/small.data is ready"
+    assert not (Path(case) / "CFD" / "constant" / "polyMesh").exists()
+    assert not list((Path(case) / "CFD").glob("log.*"))
 
 
 def test_models_are_those_of_the_fix():

@@ -1,0 +1,208 @@
+"""A laminar experiment against the case, one change at a time: the velocity flux q_v/q_f and
+the Shields number Sh in the experiment's own definitions (experiment_measures; Biegert,
+Vowinckel & Meiburg 2017, sec. 6) for the preset (`Allrun -experiment NAME`) and for each
+variant of it, from several initial states (Allrun -shift), against the measured band
+(Table 5: mean +- the standard deviation over the averaging time).
+
+The bed of the experiment is made once (`Allrun -only bed`, in KEEP/source) and every state is
+a copy of that case, so that all variants start from the same saved bed. A ledger row per
+finished state (data/experiment_runs.csv): a state in it is not run again, an interrupted
+study resumes its unfinished states through Allrun's own resume. --report prints the table
+from the ledger without running.
+
+    nice scripts/nearbed study experiment --variants A2 standard lubrication --states 2 --jobs 2
+    scripts/nearbed study experiment --report
+
+Variants (VARIANTS): the preset's law A2 as it is, and one change each.
+"""
+import json
+import math
+import os
+
+from . import bedload_runs, ensemble, environment, experiment_measures
+from .bench_accuracy import solver_times
+from .study_filter import append_row, read_ledger
+
+LEDGER = environment.DATA / "experiment_runs.csv"
+COLUMNS = ["experiment", "variant", "shift", "end_s", "Sh", "Sh_error", "h_f_D", "Re_b", "q_f",
+           "q_v", "q_v_over_q_f", "q_v_over_q_f_error", "q_over_q_f", "q", "cpu_s", "wall_s",
+           "case"]
+# name: (Allrun options beside the preset's, what the change is)
+VARIANTS = {
+    "A2": ([], "the preset: law A2, wet restitution 0.1, friction 0.4, cells of 1 D, no filter"),
+    "standard": (["-model", "standard"], "the free sphere's drag (no wall correction)"),
+    "ewy": (["-model", "ewy"], "the hindered drag of Ergun and Wen & Yu (the bed's solid "
+                               "fraction, no wall correction)"),
+    "lubrication": (["-lubrication", "1"], "the squeeze film (fix nearbed/lubrication) with "
+                                           "the dry restitution 0.97"),
+    "filter": (["-filter", "2"], "the particle filter, 2 D along x and y"),
+    "filter-stokeslet": (["-filter", "2", "-selfinduced", "stokeslet"],
+                         "the filter and the grains' own disturbance taken out"),
+}
+
+
+class StudyError(Exception):
+    """What the study cannot do, said to the user."""
+
+
+def variant_options(name):
+    if name not in VARIANTS:
+        raise StudyError(f"variant {name}: expected one of {', '.join(VARIANTS)}")
+    return VARIANTS[name][0]
+
+
+def state_arguments(experiment, variant, shift, end):
+    args = ["-experiment", experiment, "-np", "1", "-end", f"{end:g}"] + variant_options(variant)
+    if shift:
+        args += ["-shift", f"{shift:g}"]
+    return args
+
+
+def ledger_row(experiment, variant, shift, end, summary, cpu, wall, case):
+    """The ledger's row of a finished state from its transport summary (transport.json)."""
+    e = lambda key: summary.get(experiment_measures.PREFIX + key)     # noqa: E731
+    def text(x):
+        return "nan" if x is None else f"{x:.6g}"
+    return dict(experiment=experiment, variant=variant, shift=f"{shift:g}", end_s=f"{end:g}",
+                Sh=text(e("Sh")), Sh_error=text(e("Sh_uncertainty")), h_f_D=text(e("h_f_D")),
+                Re_b=text(e("Re_b")), q_f=text(e("q_f")), q_v=text(e("q_v")),
+                q_v_over_q_f=text(e("q_v_over_q_f")),
+                q_v_over_q_f_error=text(e("q_v_over_q_f_uncertainty")),
+                q_over_q_f=text(e("q_over_q_f")), q=text(summary.get("q")),
+                cpu_s=f"{cpu:.1f}", wall_s=f"{wall:.1f}", case=case)
+
+
+def prepare_source(root, experiment, case=bedload_runs.CASE):
+    """KEEP/source_<experiment>: a copy of the case whose bed of the experiment is made (the
+    states are copies of it). Returns its folder."""
+    source = os.path.join(root, f"source_{experiment}")
+    bed_made = os.path.join(source, "bed_made")
+    if not os.path.isfile(bed_made):
+        bedload_runs.fresh_copy(source, source=case)
+        log = os.path.join(source, "Allrun.log")
+        print(f"study experiment: making the bed of {experiment} in {source} (log: {log})",
+              flush=True)
+        out = bedload_runs.run_allrun(source, ["-experiment", experiment, "-np", "1", "-only",
+                                               "bed"], log=log)
+        if out.returncode != 0:
+            raise StudyError(f"{source}: Allrun -only bed failed ({out.returncode}): see {log}")
+        open(bed_made, "w").close()
+    return source
+
+
+def run(args):
+    done = {(r["experiment"], r["variant"], float(r["shift"]), float(r["end_s"]))
+            for r in read_ledger(args.ledger)}
+    root = os.path.abspath(args.keep)
+    shifts = args.shifts if args.shifts else bedload_runs.STATE_SHIFTS[:args.states]
+    todo = [(v, s) for s in shifts for v in args.variants
+            if (args.experiment, v, float(s), args.end) not in done]
+    if not todo:
+        return
+    source = prepare_source(root, args.experiment, args.case)
+    header = (f"# Laminar experiments against cases/bedload (Allrun -experiment, one rank), one "
+              f"change at a time; the experiments' quantities from nearbed transport. "
+              f"Regenerate: nearbed study experiment\n")
+    states, which = [], {}
+    for variant, shift in todo:
+        name = f"{args.experiment}_{variant}_shift{shift:g}"
+        states.append(ensemble.State(name, os.path.join(root, name),
+                                     state_arguments(args.experiment, variant, shift, args.end),
+                                     shift, source=source))
+        which[name] = variant
+    failures = []
+
+    def write(outcome):
+        state, case = outcome.state, outcome.state.directory
+        if outcome.returncode != 0:
+            failures.append(f"{case}: Allrun failed ({outcome.returncode}): see {outcome.log}")
+            return
+        with open(os.path.join(case, "transport.json")) as f:
+            summary = json.load(f)
+        cpu, wall = solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+        row = ledger_row(args.experiment, which[state.name], state.shift, args.end, summary,
+                         cpu, wall, case)
+        append_row(args.ledger, COLUMNS, row, header)
+        print(f"{args.experiment} {which[state.name]} shift {state.shift:g}: Sh {row['Sh']}, "
+              f"q_v/q_f {row['q_v_over_q_f']} (CPU {cpu / args.end:.0f} s per simulated s)",
+              flush=True)
+    ensemble.run_states(states, args.jobs, on_done=write)
+    if failures:
+        raise StudyError("; ".join(failures))
+
+
+def _mean(rows, key):
+    values = [float(r[key]) for r in rows if math.isfinite(float(r[key]))]
+    if not values:
+        return math.nan, math.nan
+    return ensemble.mean_and_error(values)
+
+
+def table(rows, experiment, end):
+    """Per variant: the states, Sh, h_f/D, Re_b, q_v/q_f (mean +- standard error between the
+    states), against the measured mean, and whether inside the measured band; the
+    experiment's own row first."""
+    ref = experiment_measures.EXPERIMENTS[experiment]
+    lo, mid, hi = ref["q_v_over_q_f"]
+    lines = [f"| {experiment} | states | Sh | h_f/D | Re_b | q_v/q_f | against the measured "
+             f"mean | in the band | q/q_f (volume flux) |",
+             "|---|---:|---|---|---|---|---:|---|---|",
+             f"| measured | | {ref['Sh']:g} +- {ref['Sh_band']:g} | {ref['h_f_D']:g} +- 0.5 | "
+             f"{ref['Re_b']:g} | {mid:.3g} ({lo:.3g} .. {hi:.3g}) | 1 | | |"]
+    order = list(VARIANTS)
+    groups = {}
+    for r in rows:
+        if r["experiment"] == experiment and float(r["end_s"]) == end:
+            groups.setdefault(r["variant"], []).append(r)
+    for variant in sorted(groups, key=lambda v: order.index(v) if v in order else len(order)):
+        g = groups[variant]
+
+        def pm(key, fmt, err_fmt=None):
+            m, e = _mean(g, key)
+            if not math.isfinite(m):
+                return "n/a"
+            return f"{m:{fmt}}" + ("" if not math.isfinite(e) else f" +- {e:{err_fmt or fmt}}")
+        ratio, _ = _mean(g, "q_v_over_q_f")
+        inside = "yes" if lo <= ratio <= hi else ("above" if ratio > hi else "below")
+        lines.append(f"| {variant} | {len(g)} | {pm('Sh', '.3f')} | {pm('h_f_D', '.2f')} | "
+                     f"{pm('Re_b', '.3f')} | {pm('q_v_over_q_f', '.3g', '.2g')} | "
+                     f"{ratio / mid:.2f} | {inside} | {pm('q_over_q_f', '.3g', '.2g')} |")
+    return "\n".join(lines)
+
+
+def cmd_experiment(args):
+    if args.experiment not in experiment_measures.EXPERIMENTS:
+        raise SystemExit(f"nearbed study experiment: --experiment {args.experiment}: expected "
+                         f"one of {', '.join(experiment_measures.EXPERIMENTS)}")
+    try:
+        if not args.report:
+            os.makedirs(args.keep, exist_ok=True)
+            run(args)
+    except (StudyError, ensemble.EnsembleError) as e:
+        raise SystemExit(f"nearbed study experiment: {e}")
+    print(f"{args.experiment} against the case ({args.end:g} s records, one rank; mean +- "
+          f"the standard error between the states):")
+    print(table(read_ledger(args.ledger), args.experiment, args.end))
+    print("\nVariants: " + "; ".join(f"{k}: {v[1]}" for k, v in VARIANTS.items()))
+    return 0
+
+
+def add_arguments(p):
+    """The options of `nearbed study experiment`."""
+    p.add_argument("--experiment", default="aussillous2013-A9",
+                   help="the preset of Allrun -experiment (default aussillous2013-A9)")
+    p.add_argument("--variants", nargs="+", default=["A2", "standard"],
+                   help=f"the changes, one at a time: {', '.join(VARIANTS)} (default A2 standard)")
+    p.add_argument("--states", type=int, default=2, help="initial states per variant (default 2)")
+    p.add_argument("--shifts", type=float, nargs="+",
+                   help="these initial states (Allrun -shift) instead of the first --states")
+    p.add_argument("--end", type=float, default=12.0,
+                   help="the end of each run [s], the preparation included (default 12)")
+    p.add_argument("--jobs", type=int, default=1, help="states run at once, one rank each")
+    p.add_argument("--case", default=str(bedload_runs.CASE),
+                   help="the case copied (default the repository's cases/bedload)")
+    p.add_argument("--report", action="store_true", help="the table of the ledger, no runs")
+    p.add_argument("--keep", default=os.path.join(os.getcwd(), "study_experiment"),
+                   help="the runs' folder (default ./study_experiment)")
+    p.add_argument("--ledger", default=str(LEDGER))
+    p.set_defaults(func=cmd_experiment)
