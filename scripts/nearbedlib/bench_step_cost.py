@@ -11,6 +11,7 @@ from the same minutes of a shared machine.
     /usr/bin/python3 scripts/nearbed bench step-cost     # -couple 25 8 3, 0.2 s: before, default
     /usr/bin/python3 scripts/nearbed bench step-cost --couple 8 --variants default every_step
     /usr/bin/python3 scripts/nearbed bench step-cost --variants default noPredictor --rounds 3
+    /usr/bin/python3 scripts/nearbed bench step-cost --couple 25 --variants default filter2
 
 docs/bench_cost.md, "The fluid step at short fluid steps".
 """
@@ -44,7 +45,11 @@ VARIANTS = {
     # the same tolerances with the multigrid solver
     "pGAMG": [("fvSolution", r"solver\s+PCG;\s*preconditioner\s+DIC;",
                "solver GAMG; smoother GaussSeidel;")],
+    # the particle filter of 2 D along x and y (Allrun -filter 2)
+    "filter2": [],
 }
+# variant -> Allrun options beside -np, -end, -couple
+ALLRUN_OPTIONS = {"filter2": ["-filter", "2"]}
 
 
 def edit(case, name, pattern, repl):
@@ -70,8 +75,8 @@ def run(root, variant, couple, end, skip, rnd):
     case = bedload_runs.fresh_copy(os.path.join(root, f"{variant}_c{couple}_r{rnd}"))
     for name, pattern, repl in VARIANTS[variant]:
         edit(case, name, pattern, repl)
-    bedload_runs.run_allrun(case, ["-np", "1", "-end", repr(end), "-couple", str(couple)],
-                            timeout=7200, check=True)
+    bedload_runs.run_allrun(case, ["-np", "1", "-end", repr(end), "-couple", str(couple)]
+                            + ALLRUN_OPTIONS.get(variant, []), timeout=7200, check=True)
     rec = cc.read_record(case)
     med = {p: statistics.median(rec[p][skip:]) for p in PARTS}
     with open(os.path.join(case, LOGS[0]), errors="replace") as f:

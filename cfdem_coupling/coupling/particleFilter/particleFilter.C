@@ -13,11 +13,24 @@ Foam::particleFilter::particleFilter(const fvMesh& mesh, const vector& widths)
 :
     mesh_(mesh),
     widths_(widths),
-    coupledFlux_(false),
-    wallFlux_(false),
-    nSub_(0),
+    coupledFlux_{false, false, false},
+    wallFlux_{false, false, false},
+    nSub_{0, 0, 0},
     sigma_(Zero)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::direction Foam::particleFilter::axis(const vector& n)
+{
+    direction d = 0;
+    for (direction i = 1; i < vector::nComponents; ++i)
+    {
+        if (mag(n[i]) > mag(n[d])) d = i;
+    }
+    return d;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -64,42 +77,57 @@ void Foam::particleFilter::scale(const scalar dMax)
     );
     const surfaceScalarField& c = coeff_();
 
-    // Sub-steps that keep every cell's diagonal at least 1/2: the sum of
-    // its face coefficients (walls included) times 1/nSub at most V/2
+    // Per axis, sub-steps that keep every cell's diagonal at least 1/2: the
+    // sum of its coefficients of faces normal to the axis (walls included)
+    // times 1/nSub at most V/2
     const scalarField& V = mesh_.V();
-    scalarField sumCoeff(V.size(), Zero);
-    forAll(mesh_.owner(), f)
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& Sf = mesh_.Sf().primitiveField();
+    List<direction> faceAxis(own.size());
+    forAll(own, f) faceAxis[f] = axis(Sf[f]);
+    List<scalarField> sumCoeff(3, scalarField(V.size(), Zero));
+    forAll(own, f)
     {
-        sumCoeff[mesh_.owner()[f]] += c[f];
-        sumCoeff[mesh_.neighbour()[f]] += c[f];
+        sumCoeff[faceAxis[f]][own[f]] += c[f];
+        sumCoeff[faceAxis[f]][nei[f]] += c[f];
     }
     forAll(c.boundaryField(), patchi)
     {
-        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
-        forAll(fc, k) sumCoeff[fc[k]] += c.boundaryField()[patchi][k];
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        const labelUList& fc = fp.faceCells();
+        const vectorField& pSf = fp.Sf();
+        forAll(fc, k) sumCoeff[axis(pSf[k])][fc[k]] += c.boundaryField()[patchi][k];
     }
-    scalar most = 0;
-    forAll(V, ci) most = max(most, 2*sumCoeff[ci]/V[ci]);
-    reduce(most, maxOp<scalar>());
-    nSub_ = max(label(1), label(std::ceil(most)));
+    scalar share[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalar most = 0;
+        forAll(V, ci) most = max(most, 2*sumCoeff[d][ci]/V[ci]);
+        reduce(most, maxOp<scalar>());
+        nSub_[d] = most > 0 ? max(label(1), label(std::ceil(most))) : 0;
+        share[d] = nSub_[d] > 0 ? 1.0/nSub_[d] : 0;
+    }
 
-    const scalar share = 1.0/nSub_;
-    DynamicList<label> a, b;
-    DynamicList<scalar> coeff;
-    forAll(mesh_.owner(), f)
+    DynamicList<label> a[3], b[3];
+    DynamicList<scalar> coeff[3];
+    forAll(own, f)
     {
         if (c[f] <= 0) continue;
-        a.append(mesh_.owner()[f]);
-        b.append(mesh_.neighbour()[f]);
-        coeff.append(share*c[f]);
+        const direction d = faceAxis[f];
+        a[d].append(own[f]);
+        b[d].append(nei[f]);
+        coeff[d].append(share[d]*c[f]);
     }
-    DynamicList<label> patches;
-    bool coupled = false, walls = false;
+    DynamicList<label> patches[3];
+    bool coupled[3] = {false, false, false}, walls[3] = {false, false, false};
     forAll(c.boundaryField(), patchi)
     {
         const scalarField& cp = c.boundaryField()[patchi];
-        if (max(cp) <= 0) continue;
+        if (cp.empty() || max(cp) <= 0) continue;
         const fvPatch& fp = mesh_.boundary()[patchi];
+        // a patch is planar (the channel's blocks): its first face's axis
+        const direction d = axis(fp.Sf()[0]);
         const cyclicFvPatch* cyc = isA<cyclicFvPatch>(fp);
         if (cyc && cyc->parallel())
         {
@@ -111,21 +139,24 @@ void Foam::particleFilter::scale(const scalar dMax)
             forAll(cp, k)
             {
                 if (cp[k] <= 0) continue;
-                a.append(mine[k]);
-                b.append(theirs[k]);
-                coeff.append(share*cp[k]);
+                a[d].append(mine[k]);
+                b[d].append(theirs[k]);
+                coeff[d].append(share[d]*cp[k]);
             }
             continue;
         }
-        patches.append(patchi);
-        (fp.coupled() ? coupled : walls) = true;
+        patches[d].append(patchi);
+        (fp.coupled() ? coupled[d] : walls[d]) = true;
     }
-    pairA_.transfer(a);
-    pairB_.transfer(b);
-    pairCoeff_.transfer(coeff);
-    patchFlux_.transfer(patches);
-    coupledFlux_ = returnReduce(coupled, orOp<bool>());
-    wallFlux_ = returnReduce(walls, orOp<bool>());
+    for (direction d = 0; d < 3; ++d)
+    {
+        pairA_[d].transfer(a[d]);
+        pairB_[d].transfer(b[d]);
+        pairCoeff_[d].transfer(coeff[d]);
+        patchFlux_[d].transfer(patches[d]);
+        coupledFlux_[d] = returnReduce(coupled[d], orOp<bool>());
+        wallFlux_[d] = returnReduce(walls[d], orOp<bool>());
+    }
 }
 
 
@@ -141,7 +172,8 @@ void Foam::particleFilter::describe(Ostream& os) const
     if (coeff_.valid())
     {
         os << " (" << sigma_.x() << ' ' << sigma_.y() << ' ' << sigma_.z()
-           << " m, " << nSub_ << " diffusion sub-steps)";
+           << " m, " << nSub_[0] << " + " << nSub_[1] << " + " << nSub_[2]
+           << " diffusion sub-steps along x, y, z)";
     }
 }
 

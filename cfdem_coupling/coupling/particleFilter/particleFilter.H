@@ -11,6 +11,10 @@ Description
     of the cells. Applied as a diffusion for the time T with D_i T =
     sigma_i^2/2 (Sun & Xiao 2015, Int. J. Multiphase Flow 72), in explicit
     sub-steps whose diagonal stays positive (monotone: no new maxima).
+    The Gaussian is separable, and so is the diffusion: one axis after the
+    other, each through the faces normal to it in sub-steps of its own
+    (about half the face visits of all axes at once, whose sub-step the
+    sum of the axes' coefficients limits).
 
     Both ways with the one kernel, once each:
       - what the particles give (solid volume, drag, drag coefficient,
@@ -33,7 +37,7 @@ Description
 
     Exact for meshes of faces normal to the axes (the channel's blocks): a
     face's coefficient is |S| / delta (n . Sigma n) / 2 with Sigma the
-    kernel's covariance.
+    kernel's covariance, and it belongs to the axis its normal lies along.
 
 SourceFiles
     particleFilter.C
@@ -62,23 +66,25 @@ class particleFilter
         //  the internal and every patch face
         autoPtr<surfaceScalarField> coeff_;
 
-        //- The cell pairs of the faces whose coefficient is not zero (with
-        //  filterHeight 0 the faces normal to z are left out): the internal
-        //  faces and those of the translational cyclic patches (once, from
-        //  the owner side), with the coefficient of a sub-step
-        labelList pairA_, pairB_;
-        scalarList pairCoeff_;
+        //- Per axis, the cell pairs of the faces normal to it whose
+        //  coefficient is not zero (with filterHeight 0 none along z): the
+        //  internal faces and those of the translational cyclic patches
+        //  (once, from the owner side), with the coefficient of a sub-step
+        labelList pairA_[3], pairB_[3];
+        scalarList pairCoeff_[3];
 
-        //- The other patches with a face of coefficient not zero (walls,
-        //  processor faces), whose fluxes need the field's boundary values
-        labelList patchFlux_;
+        //- Per axis, the other patches normal to it with a face of
+        //  coefficient not zero (walls, processor faces), whose fluxes need
+        //  the field's boundary values
+        labelList patchFlux_[3];
 
-        //- Whether any rank has such a coupled patch, or such a wall (then
-        //  every rank evaluates the boundary values: a collective operation)
-        bool coupledFlux_, wallFlux_;
+        //- Per axis, whether any rank has such a coupled patch, or such a
+        //  wall (then every rank evaluates the boundary values: a
+        //  collective operation)
+        bool coupledFlux_[3], wallFlux_[3];
 
-        //- Explicit sub-steps
-        label nSub_;
+        //- Explicit sub-steps per axis (0: not filtered along it)
+        label nSub_[3];
 
         //- The standard deviations [m], set by scale()
         vector sigma_;
@@ -86,20 +92,29 @@ class particleFilter
 
     // Private Member Functions
 
-        //- The change of the totals V q over one sub-step through the cell
-        //  pairs
+        //- The change of the totals V q over one sub-step along axis d
+        //  through the cell pairs
         template<class Type>
-        void pairFluxes(const Field<Type>& q, Field<Type>& change) const;
+        void pairFluxes
+        (
+            const direction d,
+            const Field<Type>& q,
+            Field<Type>& change
+        ) const;
 
-        //- and through patchFlux_ (the walls' with walls: at the field's
+        //- and through patchFlux_[d] (the walls' with walls: at the field's
         //  values there), from q's boundary values
         template<class Type>
         void patchFluxes
         (
+            const direction d,
             const GeometricField<Type, fvPatchField, volMesh>& q,
             const bool walls,
             Field<Type>& change
         ) const;
+
+        //- The axis a face's normal n lies along (the largest component)
+        static direction axis(const vector& n);
 
 
 public:
@@ -120,15 +135,19 @@ public:
 
         //- The standard deviations [m]
         const vector& sigma() const { return sigma_; }
-        label nSub() const { return nSub_; }
+        //- The sub-steps of all axes together
+        label nSub() const { return nSub_[0] + nSub_[1] + nSub_[2]; }
 
         //- Filter cell totals (volume-weighted sums), conservatively: no
-        //  flux through walls
+        //  flux through walls; along x, then y, then z
         template<class Type>
         void filterTotals(Field<Type>& total) const;
 
         //- The field filtered, its walls at their values (a copy with the
-        //  field's boundary conditions)
+        //  field's boundary conditions); along z, then y, then x: the
+        //  adjoint of filterTotals (each axis' diffusion is self-adjoint in
+        //  the volume-weighted product, their product's adjoint is the
+        //  reversed product)
         template<class Type>
         tmp<GeometricField<Type, fvPatchField, volMesh>> filtered
         (

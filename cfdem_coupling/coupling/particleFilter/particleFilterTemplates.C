@@ -7,13 +7,21 @@
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class Type>
-void Foam::particleFilter::pairFluxes(const Field<Type>& q, Field<Type>& change) const
+void Foam::particleFilter::pairFluxes
+(
+    const direction d,
+    const Field<Type>& q,
+    Field<Type>& change
+) const
 {
     // Face fluxes: the same number added on one side, taken on the other
-    forAll(pairCoeff_, f)
+    const labelList& pa = pairA_[d];
+    const labelList& pb = pairB_[d];
+    const scalarList& pc = pairCoeff_[d];
+    forAll(pc, f)
     {
-        const label a = pairA_[f], b = pairB_[f];
-        const Type flux = pairCoeff_[f]*(q[b] - q[a]);
+        const label a = pa[f], b = pb[f];
+        const Type flux = pc[f]*(q[b] - q[a]);
         change[a] += flux;
         change[b] -= flux;
     }
@@ -23,14 +31,15 @@ void Foam::particleFilter::pairFluxes(const Field<Type>& q, Field<Type>& change)
 template<class Type>
 void Foam::particleFilter::patchFluxes
 (
+    const direction d,
     const GeometricField<Type, fvPatchField, volMesh>& q,
     const bool walls,
     Field<Type>& change
 ) const
 {
     const surfaceScalarField& c = coeff_();
-    const scalar share = 1.0/nSub_;
-    for (const label patchi : patchFlux_)
+    const scalar share = 1.0/nSub_[d];
+    for (const label patchi : patchFlux_[d])
     {
         const fvPatchField<Type>& qp = q.boundaryField()[patchi];
         const labelUList& fc = qp.patch().faceCells();
@@ -61,7 +70,7 @@ void Foam::particleFilter::filterTotals(Field<Type>& total) const
     // boundary values only where a processor (or rotational cyclic) face
     // takes a flux; none through walls
     autoPtr<GeometricField<Type, fvPatchField, volMesh>> qf;
-    if (coupledFlux_)
+    if (coupledFlux_[0] || coupledFlux_[1] || coupledFlux_[2])
     {
         qf.reset
         (
@@ -72,17 +81,20 @@ void Foam::particleFilter::filterTotals(Field<Type>& total) const
             )
         );
     }
-    for (label s = 0; s < nSub_; ++s)
+    for (direction d = 0; d < 3; ++d)
     {
-        change = Zero;
-        pairFluxes(q, change);
-        if (qf.valid())
+        for (label s = 0; s < nSub_[d]; ++s)
         {
-            qf->primitiveFieldRef() = q;
-            qf->correctBoundaryConditions();
-            patchFluxes(qf(), false, change);
+            change = Zero;
+            pairFluxes(d, q, change);
+            if (coupledFlux_[d])
+            {
+                qf->primitiveFieldRef() = q;
+                qf->correctBoundaryConditions();
+                patchFluxes(d, qf(), false, change);
+            }
+            forAll(q, ci) q[ci] += change[ci]/V[ci];
         }
-        forAll(q, ci) q[ci] += change[ci]/V[ci];
     }
     total = q*V;
 }
@@ -108,19 +120,23 @@ Foam::particleFilter::filtered
     const scalarField& V = mesh_.V();
     Field<Type> q(field.primitiveField());
     Field<Type> change(V.size());
-    // the walls at the field's values (an odd image where they hold zero)
-    const bool boundary = coupledFlux_ || wallFlux_;
-    for (label s = 0; s < nSub_; ++s)
+    // the walls at the field's values (an odd image where they hold zero);
+    // the axes in the reverse order of filterTotals (its adjoint)
+    for (direction k = 3; k-- > 0;)
     {
-        change = Zero;
-        pairFluxes(q, change);
-        if (boundary)
+        const bool boundary = coupledFlux_[k] || wallFlux_[k];
+        for (label s = 0; s < nSub_[k]; ++s)
         {
-            qf.primitiveFieldRef() = q;
-            qf.correctBoundaryConditions();
-            patchFluxes(qf, true, change);
+            change = Zero;
+            pairFluxes(k, q, change);
+            if (boundary)
+            {
+                qf.primitiveFieldRef() = q;
+                qf.correctBoundaryConditions();
+                patchFluxes(k, qf, true, change);
+            }
+            forAll(q, ci) q[ci] += change[ci]/V[ci];
         }
-        forAll(q, ci) q[ci] += change[ci]/V[ci];
     }
     qf.primitiveFieldRef() = q;
     qf.correctBoundaryConditions();
