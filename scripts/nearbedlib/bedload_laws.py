@@ -209,3 +209,18 @@ def at_case(theta, pressure_gradient=0.0):
 def einstein_number(q_nu, galileo):
     """Phi = q_nu Ga: a law's viscous rate in the Einstein normalisation of a case."""
     return np.asarray(q_nu, dtype=float) * galileo
+
+
+def velocity_flux_laws(h_f_d):
+    """The laws in the plane of the laminar experiments (a duct; Sh of Biegert et al. 2017,
+    eq. 31, and the particle velocity flux q_v nu / ((s-1) g D^3)): label -> function of Sh.
+    The cubic law read as a velocity flux (its flux is not known: cubic2014); Ouriemi et al.'s
+    velocity flux q / phi0 with the duct's drive G' = 2 Sh D / h_f (h_f_d = h_f / D), its
+    Shields number the stress at the top of the particle phase, which Sh estimates."""
+    phi0 = 0.55     # ouriemi2009's default
+    return {
+        "1.66 Sh^3.08, read as the velocity flux": cubic2014,
+        f"Ouriemi et al. 2009, q / phi0 (duct, h_f = {h_f_d:.3g} D)":
+            lambda sh: ouriemi2009(sh, phi0=phi0, pressure_gradient=2 * np.asarray(sh) / h_f_d)
+            / phi0,
+    }

@@ -809,8 +809,31 @@ def report(folder, json_path=None, progress=say):
         f.write("\n")
     png = os.path.join(folder, "transport.png")
     plot_states(png, folder, summary)
-    progress(f"  wrote {json_path}, {png}")
+    written = [json_path, png]
+    point = experiments_point(summary)
+    if point:
+        from . import transport_report
+        written.append(os.path.join(folder, "transport_experiments.png"))
+        transport_report.plot_experiments(
+            written[-1], point, f"{os.path.basename(folder)}: {summary['states']} states, mean "
+                                f"+- standard error between them",
+            points={f"ensemble of {summary['states']} states": point})
+    progress(f"  wrote {', '.join(written)}")
     return summary
+
+
+def experiments_point(summary):
+    """The ensemble's mean in the experiments' quantities with the errors between its states
+    (as a run's summary holds them, experiment_measures.PREFIX keys), or None when the states
+    have none."""
+    from .experiment_measures import PREFIX
+    mean, error = summary["mean"], summary["error"]
+    if not all(_is_number(mean.get(PREFIX + k)) for k in ("Sh", "q_v", "q_v_nu", "h_f_D")):
+        return None
+    return {PREFIX + "Sh": mean[PREFIX + "Sh"], PREFIX + "Sh_uncertainty": error.get(PREFIX + "Sh"),
+            PREFIX + "q_v": mean[PREFIX + "q_v"], PREFIX + "q_v_nu": mean[PREFIX + "q_v_nu"],
+            PREFIX + "q_v_uncertainty": error.get(PREFIX + "q_v"),
+            PREFIX + "h_f_D": mean[PREFIX + "h_f_D"]}
 
 
 def cmd_transport(args):

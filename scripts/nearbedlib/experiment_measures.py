@@ -199,6 +199,24 @@ EXPERIMENTS = {
 }
 
 
+# Table 3's Galileo number of the experiments' grains and fluid
+EXPERIMENTS_GALILEO = 0.397
+
+
+def velocity_flux_nu(q_v_over_q_f, re_b, galileo):
+    """q_v nu / ((s - 1) g D^3) of a ratio q_v/q_f at Re_b: q_v = (q_v/q_f) Re_b nu, and
+    nu^2 / ((s - 1) g D^3) = 1/Ga^2."""
+    return q_v_over_q_f * re_b / galileo ** 2
+
+
+def experiment_points(galileo=EXPERIMENTS_GALILEO):
+    """The experiments in the plane of Sh and q_v nu / ((s - 1) g D^3): name -> (Sh, its +-,
+    (q_v_nu of mean - sd, mean, mean + sd))."""
+    return {name: (e["Sh"], e["Sh_band"],
+                   tuple(velocity_flux_nu(r, e["Re_b"], galileo) for r in e["q_v_over_q_f"]))
+            for name, e in EXPERIMENTS.items()}
+
+
 # what the report prints and transport_experiments.csv lists: (key, its error's key or None,
 # the definition and its source)
 SOURCE = "Biegert, Vowinckel & Meiburg (2017), J. Comput. Phys. 340"

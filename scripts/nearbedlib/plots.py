@@ -119,3 +119,40 @@ def plot_laws(path, laws, galileo, points, title):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def plot_experiments(path, experiments, points, laws, title):
+    """The laminar experiments' plane: the particle velocity flux q_v nu / ((s-1) g D^3) against
+    their Shields number Sh. experiments: name -> (Sh, its +-, (q_v_nu low, mean, high)), drawn
+    as boxes of their bands; points: label -> (Sh, Sh error or None, q_v_nu, its error or
+    None); laws: label -> function of Sh giving q_v_nu."""
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    for k, (name, (sh, band, (lo, mid, hi))) in enumerate(experiments.items()):
+        ax.errorbar([sh], [mid], xerr=[[band], [band]], yerr=[[mid - lo], [hi - mid]], fmt="s",
+                    color="0.35", mfc="white", ms=6, capsize=3, lw=1)
+        ax.annotate(name.split("-")[-1], (sh, mid), textcoords="offset points",
+                    xytext=(6, 4 if k % 2 else -10), fontsize=7, color="0.35")
+    sh_all = [e[0] for e in experiments.values()] + [p[0] for p in points.values()]
+    sh = np.linspace(0.1, 1.4 * max(sh_all), 300)
+    for label, fn in laws.items():
+        q = np.asarray(fn(sh), dtype=float)
+        ok = np.isfinite(q) & (q > 0)
+        ax.plot(sh[ok], q[ok], lw=1.2, label=label)
+    for (label, (x, xerr, y, yerr)), marker in zip(points.items(), "o^vD<>p*h"):
+        ax.errorbar([x], [y], xerr=None if xerr is None else [[xerr], [xerr]],
+                    yerr=None if yerr is None else [[min(yerr, 0.99 * y)], [yerr]],
+                    fmt=marker, ms=7, capsize=3, label=label)
+    ax.plot([], [], "s", color="0.35", mfc="white", label="experiments (Biegert et al. 2017, "
+                                                           "Tables 4, 5: mean +- sd)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ys = [e[2][0] for e in experiments.values()] + [e[2][2] for e in experiments.values()] \
+        + [p[2] for p in points.values() if p[2] and p[2] > 0]
+    ax.set_ylim(min(ys) / 5, max(ys) * 5)
+    ax.set_xlabel(r"Shields number $Sh = 6 Re_b / Ga^2 (D/h_f)^2$")
+    ax.set_ylabel(r"velocity flux $q_v \nu / ((s-1) g D^3)$")
+    ax.legend(loc="best", fontsize=7)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

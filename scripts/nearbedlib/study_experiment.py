@@ -18,6 +18,7 @@ Variants (VARIANTS): the preset's law A2 as it is, and one change each.
 import json
 import math
 import os
+import signal
 
 from . import bedload_runs, ensemble, environment, experiment_measures
 from .bench_accuracy import solver_times
@@ -38,6 +39,7 @@ VARIANTS = {
     "filter": (["-filter", "2"], "the particle filter, 2 D along x and y"),
     "filter-stokeslet": (["-filter", "2", "-selfinduced", "stokeslet"],
                          "the filter and the grains' own disturbance taken out"),
+    "cells-z2": (["-mesh", "16x8x45"], "cells of half the height (1 D x 1 D x 0.5 D)"),
 }
 
 
@@ -170,20 +172,58 @@ def table(rows, experiment, end):
     return "\n".join(lines)
 
 
+def plot(path, rows, experiment, end):
+    """The variants' mean (Sh, q_v nu / ((s-1) g D^3)) with the standard errors between their
+    states, in the experiments' plane beside the experiments and the laws."""
+    from . import bedload_laws, plots
+    ga = experiment_measures.EXPERIMENTS_GALILEO
+    points, h_f = {}, []
+    for variant in VARIANTS:
+        g = [r for r in rows if r["experiment"] == experiment and r["variant"] == variant
+             and float(r["end_s"]) == end]
+        if not g:
+            continue
+        sh, sh_err = _mean(g, "Sh")
+        ratio, ratio_err = _mean(g, "q_v_over_q_f")
+        re_b, _ = _mean(g, "Re_b")
+        h_f.append(_mean(g, "h_f_D")[0])
+        q = experiment_measures.velocity_flux_nu(ratio, re_b, ga)
+        points[f"{variant} ({len(g)} states)"] = (
+            sh, sh_err if math.isfinite(sh_err) else None, q,
+            q * ratio_err / ratio if math.isfinite(ratio_err) else None)
+    if not points:
+        return None
+    plots.plot_experiments(path, experiment_measures.experiment_points(ga), points,
+                           bedload_laws.velocity_flux_laws(sum(h_f) / len(h_f)),
+                           f"{experiment} against the case ({end:g} s, mean +- standard error "
+                           f"between states)")
+    return path
+
+
 def cmd_experiment(args):
     if args.experiment not in experiment_measures.EXPERIMENTS:
         raise SystemExit(f"nearbed study experiment: --experiment {args.experiment}: expected "
                          f"one of {', '.join(experiment_measures.EXPERIMENTS)}")
+    def terminate(signum, frame):       # a kill stops the states' runs as well
+        raise KeyboardInterrupt
     try:
         if not args.report:
             os.makedirs(args.keep, exist_ok=True)
+            signal.signal(signal.SIGTERM, terminate)
             run(args)
     except (StudyError, ensemble.EnsembleError) as e:
         raise SystemExit(f"nearbed study experiment: {e}")
+    except KeyboardInterrupt:
+        raise SystemExit("nearbed study experiment: stopped, and the states' runs with it: the "
+                         "same command resumes them")
     print(f"{args.experiment} against the case ({args.end:g} s records, one rank; mean +- "
           f"the standard error between the states):")
-    print(table(read_ledger(args.ledger), args.experiment, args.end))
+    rows = read_ledger(args.ledger)
+    print(table(rows, args.experiment, args.end))
     print("\nVariants: " + "; ".join(f"{k}: {v[1]}" for k, v in VARIANTS.items()))
+    path = args.plot or str(environment.DATA / f"experiment_{args.experiment}.png")
+    if plot(path, rows, args.experiment, args.end):
+        print(f"wrote {path}")
     return 0
 
 
@@ -205,4 +245,7 @@ def add_arguments(p):
     p.add_argument("--keep", default=os.path.join(os.getcwd(), "study_experiment"),
                    help="the runs' folder (default ./study_experiment)")
     p.add_argument("--ledger", default=str(LEDGER))
+    p.add_argument("--plot", type=os.path.abspath, default=None,
+                   help="the plot of the variants in the experiments' plane (default "
+                        "data/experiment_<experiment>.png)")
     p.set_defaults(func=cmd_experiment)

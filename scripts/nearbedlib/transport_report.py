@@ -187,7 +187,26 @@ def _report_coupled(args, res):
         print(line)
     files.append(os.path.join(args.case, "transport_experiments.csv"))
     write_experiment_measures(files[-1], sm)
+    if sm.get(experiment_measures.PREFIX + "Sh") and sm.get(experiment_measures.PREFIX + "q_v"):
+        files.append(os.path.join(args.case, "transport_experiments.png"))
+        plot_experiments(files[-1], sm, title)
     return files
+
+
+def plot_experiments(path, sm, title, points=None):
+    """The run (or points: label -> summary) in the experiments' plane, beside them and the
+    laws in their definitions."""
+    from . import bedload_laws, plots
+    e = lambda s, k: s.get(experiment_measures.PREFIX + k)     # noqa: E731
+    points = points or {"this run": sm}
+    marks = {}
+    for label, s in points.items():
+        q_v_nu, q_v = e(s, "q_v_nu"), e(s, "q_v")
+        err = e(s, "q_v_uncertainty") or e(s, "q_v_uncertainty_min")
+        marks[label] = (e(s, "Sh"), e(s, "Sh_uncertainty"), q_v_nu,
+                        None if not err or not q_v else q_v_nu * err / q_v)
+    plots.plot_experiments(path, experiment_measures.experiment_points(), marks,
+                           bedload_laws.velocity_flux_laws(e(sm, "h_f_D")), title)
 
 
 def cmd_transport(args):

@@ -57,3 +57,15 @@ def test_filter_study_tables_are_in_the_coupling_page():
             study_filter.SETTLING_LEDGER)))
     missing = [line for t in tables for line in rows_of(t) if line not in page]
     assert not missing, f"docs/coupling.md lacks rows of nearbed study filter's tables: {missing}"
+
+
+def test_experiment_study_table_is_in_the_validation_page():
+    from nearbedlib import study_experiment
+    if not study_experiment.LEDGER.is_file():
+        pytest.skip("no ledger of nearbed study experiment in data/")
+    rows = study_experiment.read_ledger(study_experiment.LEDGER)
+    page = (REPO / "docs" / "validation.md").read_text()
+    experiments = sorted({(r["experiment"], float(r["end_s"])) for r in rows})
+    missing = [line for name, end in experiments
+               for line in rows_of(study_experiment.table(rows, name, end)) if line not in page]
+    assert not missing, f"docs/validation.md lacks rows of nearbed study experiment's table: {missing}"

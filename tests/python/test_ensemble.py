@@ -212,3 +212,25 @@ def test_plan_replaces_settings_whose_states_never_ran(tmp_path):
     settings = en.plan(folder, None, None, [("-model", "A2"), ("-end", "2")])
     assert settings["options"] == [("-model", "A2"), ("-np", "1")]
     assert not os.path.exists(os.path.join(folder, en.SETTINGS))
+
+
+def test_experiments_point_is_the_mean_with_the_error_between_states(tmp_path):
+    """The ensemble's point in the experiments' plane: the states' mean of Sh and q_v with the
+    standard errors between them (not a record's own); none when the states have no Sh."""
+    p = "exp_"      # experiment_measures.PREFIX
+    summaries = [{"q": 1.0, f"{p}Sh": 0.40, f"{p}q_v": 9e-6, f"{p}q_v_nu": 0.20,
+                  f"{p}h_f_D": 9.8, f"{p}q_v_uncertainty": 1e-7},
+                 {"q": 1.2, f"{p}Sh": 0.42, f"{p}q_v": 11e-6, f"{p}q_v_nu": 0.24,
+                  f"{p}h_f_D": 9.6, f"{p}q_v_uncertainty": 1e-7}]
+    mean, error, _ = en.combine_summaries(summaries)
+    point = en.experiments_point(dict(mean=mean, error=error))
+    assert point[f"{p}Sh"] == pytest.approx(0.41)
+    assert point[f"{p}Sh_uncertainty"] == pytest.approx(0.01)
+    assert point[f"{p}q_v_uncertainty"] == pytest.approx(1e-6)
+    assert point[f"{p}q_v_nu"] == pytest.approx(0.22)
+    from nearbedlib import transport_report
+    png = tmp_path / "transport_experiments.png"
+    transport_report.plot_experiments(str(png), point, "two states", points={"ensemble": point})
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    del mean[f"{p}Sh"]
+    assert en.experiments_point(dict(mean=mean, error=error)) is None

@@ -196,6 +196,7 @@ def test_transport_prints_the_experiments_quantities(synthetic):
     assert rows[0] == "quantity,value,uncertainty,definition"
     q_v_row = next(row for row in rows if row.startswith("q_v,"))
     assert q_v_row.startswith(f"q_v,{e['q_v']:.9e},{e['q_v_uncertainty']:.9e},")
+    assert (case / "transport_experiments.png").stat().st_size > 10000
 
 
 def test_duct_uses_eq_31(tmp_path):
@@ -210,3 +211,29 @@ def test_duct_uses_eq_31(tmp_path):
     assert s["exp_Sh"] == pytest.approx(6 * s["exp_Re_b"] / ga ** 2 * (sb.D / s["exp_h_f_m"]) ** 2,
                                         rel=1e-12)
     assert f"Sh    = {s['exp_Sh']:.4f} +- {s['exp_Sh_uncertainty']:.1e} (eq. 31; at" in proc.stdout
+
+
+def test_experiments_in_the_plane_of_sh_and_the_velocity_flux():
+    """q_v nu / ((s-1) g D^3) = (q_v/q_f) Re_b / Ga^2: A9's mean 8.20e-3 at Re_b 1.01 and
+    Table 3's Ga 0.397 is 0.0526 (docs/transport.md, "Cross-check with the experiment": 0.053),
+    its band mean -+ sd maps to the same ratios of it."""
+    points = em.experiment_points()
+    sh, band, (lo, mid, hi) = points["aussillous2013-A9"]
+    assert (sh, band) == (0.37, 0.04)
+    assert mid == pytest.approx(8.20e-3 * 1.01 / 0.397 ** 2, rel=1e-12)
+    assert round(mid, 3) == 0.053
+    assert lo / mid == pytest.approx(4.87 / 8.20) and hi / mid == pytest.approx(11.5 / 8.20)
+    assert round(points["aussillous2013-A1"][2][1], 3) == 0.023
+    assert round(points["aussillous2013-A2"][2][1], 3) == 0.028
+
+
+def test_laws_in_the_experiments_plane():
+    """The cubic law as it is; Ouriemi et al.'s velocity flux q/phi0 with the duct's drive
+    G' = 2 Sh D/h_f (bedload_laws.ouriemi2009's docstring), above its value without a drive."""
+    from nearbedlib import bedload_laws as bl
+    laws = list(bl.velocity_flux_laws(10.0).values())
+    assert laws[0](0.37) == pytest.approx(1.66 * 0.37 ** 3.08)
+    phi0 = 0.55
+    assert laws[1](0.37) == pytest.approx(
+        bl.ouriemi2009(0.37, phi0=phi0, pressure_gradient=2 * 0.37 / 10.0) / phi0, rel=1e-12)
+    assert laws[1](0.37) > bl.ouriemi2009(0.37, phi0=phi0) / phi0
