@@ -40,6 +40,8 @@ VARIANTS = {
     "filter-stokeslet": (["-filter", "2", "-selfinduced", "stokeslet"],
                          "the filter and the grains' own disturbance taken out"),
     "cells-z2": (["-mesh", "16x8x45"], "cells of half the height (1 D x 1 D x 0.5 D)"),
+    "lubrication-standard": (["-lubrication", "1", "-model", "standard"],
+                             "the squeeze film and the free sphere's drag"),
 }
 
 
