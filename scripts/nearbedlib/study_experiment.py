@@ -42,7 +42,16 @@ VARIANTS = {
     "cells-z2": (["-mesh", "16x8x45"], "cells of half the height (1 D x 1 D x 0.5 D)"),
     "lubrication-standard": (["-lubrication", "1", "-model", "standard"],
                              "the squeeze film and the free sphere's drag"),
+    "lubrication-fine": (["-lubrication", "1", "-dt", "6e-6"],
+                         "the squeeze film at a DEM step of 6e-6 s, whose stable roughness is "
+                         "0.0125 R_eff (0.032 at 2e-5 s)"),
 }
+
+
+# q_v/q_f of a run taken to the experiment's Sh as the flux grows, the third power of the
+# Shields number above the threshold (Kidanemariam & Uhlmann 2014, abstract: bedload_laws.
+# cubic2014): a reading aid where the run's Sh is not the experiment's, not a measurement
+SHIELDS_POWER = 3.0
 
 
 class StudyError(Exception):
@@ -144,15 +153,17 @@ def _mean(rows, key):
 
 def table(rows, experiment, end):
     """Per variant: the states, Sh, h_f/D, Re_b, q_v/q_f (mean +- standard error between the
-    states), against the measured mean, and whether inside the measured band; the
-    experiment's own row first."""
+    states), against the measured mean, whether inside the measured band, and taken to the
+    experiment's Sh by (Sh_exp/Sh)^SHIELDS_POWER against the measured mean; the experiment's
+    own row first."""
     ref = experiment_measures.EXPERIMENTS[experiment]
     lo, mid, hi = ref["q_v_over_q_f"]
     lines = [f"| {experiment} | states | Sh | h_f/D | Re_b | q_v/q_f | against the measured "
-             f"mean | in the band | q/q_f (volume flux) |",
-             "|---|---:|---|---|---|---|---:|---|---|",
+             f"mean | in the band | at the measured Sh, against its mean | q/q_f (volume "
+             f"flux) |",
+             "|---|---:|---|---|---|---|---:|---|---:|---|",
              f"| measured | | {ref['Sh']:g} +- {ref['Sh_band']:g} | {ref['h_f_D']:g} +- 0.5 | "
-             f"{ref['Re_b']:g} | {mid:.3g} ({lo:.3g} .. {hi:.3g}) | 1 | | |"]
+             f"{ref['Re_b']:g} | {mid:.3g} ({lo:.3g} .. {hi:.3g}) | 1 | | 1 | |"]
     order = list(VARIANTS)
     groups = {}
     for r in rows:
@@ -167,10 +178,13 @@ def table(rows, experiment, end):
                 return "n/a"
             return f"{m:{fmt}}" + ("" if not math.isfinite(e) else f" +- {e:{err_fmt or fmt}}")
         ratio, _ = _mean(g, "q_v_over_q_f")
+        sh, _ = _mean(g, "Sh")
         inside = "yes" if lo <= ratio <= hi else ("above" if ratio > hi else "below")
         lines.append(f"| {variant} | {len(g)} | {pm('Sh', '.3f')} | {pm('h_f_D', '.2f')} | "
                      f"{pm('Re_b', '.3f')} | {pm('q_v_over_q_f', '.3g', '.2g')} | "
-                     f"{ratio / mid:.2f} | {inside} | {pm('q_over_q_f', '.3g', '.2g')} |")
+                     f"{ratio / mid:.2f} | {inside} | "
+                     f"{ratio * (ref['Sh'] / sh) ** SHIELDS_POWER / mid:.2f} | "
+                     f"{pm('q_over_q_f', '.3g', '.2g')} |")
     return "\n".join(lines)
 
 
@@ -190,7 +204,7 @@ def plot(path, rows, experiment, end):
         re_b, _ = _mean(g, "Re_b")
         h_f.append(_mean(g, "h_f_D")[0])
         q = experiment_measures.velocity_flux_nu(ratio, re_b, ga)
-        points[f"{variant} ({len(g)} states)"] = (
+        points[f"{variant} ({len(g)} state{'s' if len(g) != 1 else ''})"] = (
             sh, sh_err if math.isfinite(sh_err) else None, q,
             q * ratio_err / ratio if math.isfinite(ratio_err) else None)
     if not points:

@@ -44,6 +44,8 @@ def test_variants_combined_between_states_and_against_the_band():
     assert a2[5] == f"{mean:.3g} +- {err:.2g}"
     assert float(a2[6]) == pytest.approx(round(0.032 / 8.20e-3, 2))
     assert a2[7] == "above"
+    # taken to the measured Sh 0.37 by the third power: 0.032 (0.37/0.41)^3 / 8.20e-3
+    assert float(a2[8]) == pytest.approx(round(0.032 * (0.37 / 0.41) ** 3 / 8.20e-3, 2))
     std = table_line(t, "standard")
     assert std[1] == "1" and "+-" not in std[5] and std[7] == "yes"
     measured = table_line(t, "measured")
