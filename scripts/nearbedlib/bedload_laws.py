@@ -211,16 +211,19 @@ def einstein_number(q_nu, galileo):
     return np.asarray(q_nu, dtype=float) * galileo
 
 
-def velocity_flux_laws(h_f_d):
-    """The laws in the plane of the laminar experiments (a duct; Sh of Biegert et al. 2017,
-    eq. 31, and the particle velocity flux q_v nu / ((s-1) g D^3)): label -> function of Sh.
-    The cubic law read as a velocity flux (its flux is not known: cubic2014); Ouriemi et al.'s
-    velocity flux q / phi0 with the duct's drive G' = 2 Sh D / h_f (h_f_d = h_f / D), its
-    Shields number the stress at the top of the particle phase, which Sh estimates."""
+def velocity_flux_laws(h_f_d, lid=True):
+    """The laws in the plane of the laminar experiments (Sh of Biegert et al. 2017, eq. 31,
+    and the particle velocity flux q_v nu / ((s-1) g D^3)): label -> function of Sh. The cubic
+    law read as a velocity flux (its flux is not known: cubic2014); Ouriemi et al.'s velocity
+    flux q / phi0 with the drive of a duct (lid), G' = 2 Sh D / h_f, or of an open channel,
+    G' = Sh D / h_f (h_f_d = h_f / D), its Shields number the stress at the top of the particle
+    phase, which Sh estimates."""
     phi0 = 0.55     # ouriemi2009's default
+    per_sh = (2.0 if lid else 1.0) / h_f_d
     return {
         "1.66 Sh^3.08, read as the velocity flux": cubic2014,
-        f"Ouriemi et al. 2009, q / phi0 (duct, h_f = {h_f_d:.3g} D)":
-            lambda sh: ouriemi2009(sh, phi0=phi0, pressure_gradient=2 * np.asarray(sh) / h_f_d)
+        f"Ouriemi et al. 2009, q / phi0 ({'duct' if lid else 'open channel'}, "
+        f"h_f = {h_f_d:.3g} D)":
+            lambda sh: ouriemi2009(sh, phi0=phi0, pressure_gradient=per_sh * np.asarray(sh))
             / phi0,
     }

@@ -833,7 +833,7 @@ def experiments_point(summary):
     return {PREFIX + "Sh": mean[PREFIX + "Sh"], PREFIX + "Sh_uncertainty": error.get(PREFIX + "Sh"),
             PREFIX + "q_v": mean[PREFIX + "q_v"], PREFIX + "q_v_nu": mean[PREFIX + "q_v_nu"],
             PREFIX + "q_v_uncertainty": error.get(PREFIX + "q_v"),
-            PREFIX + "h_f_D": mean[PREFIX + "h_f_D"]}
+            PREFIX + "h_f_D": mean[PREFIX + "h_f_D"], "tau_lid_Pa": mean.get("tau_lid_Pa")}
 
 
 def cmd_transport(args):

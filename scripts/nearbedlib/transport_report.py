@@ -205,8 +205,9 @@ def plot_experiments(path, sm, title, points=None):
         err = e(s, "q_v_uncertainty") or e(s, "q_v_uncertainty_min")
         marks[label] = (e(s, "Sh"), e(s, "Sh_uncertainty"), q_v_nu,
                         None if not err or not q_v else q_v_nu * err / q_v)
+    lid = (sm.get("tau_lid_Pa") or 0) > 0
     plots.plot_experiments(path, experiment_measures.experiment_points(), marks,
-                           bedload_laws.velocity_flux_laws(e(sm, "h_f_D")), title)
+                           bedload_laws.velocity_flux_laws(e(sm, "h_f_D"), lid), title)
 
 
 def cmd_transport(args):

@@ -237,3 +237,7 @@ def test_laws_in_the_experiments_plane():
     assert laws[1](0.37) == pytest.approx(
         bl.ouriemi2009(0.37, phi0=phi0, pressure_gradient=2 * 0.37 / 10.0) / phi0, rel=1e-12)
     assert laws[1](0.37) > bl.ouriemi2009(0.37, phi0=phi0) / phi0
+    # an open channel's drive is half the duct's at the same stress
+    open_channel = list(bl.velocity_flux_laws(10.0, lid=False).values())[1]
+    assert open_channel(0.37) == pytest.approx(
+        bl.ouriemi2009(0.37, phi0=phi0, pressure_gradient=0.37 / 10.0) / phi0, rel=1e-12)
