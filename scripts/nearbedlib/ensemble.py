@@ -34,7 +34,9 @@ process may use by default).
 
 Outputs in DIR: transport.json (the combined summary: q, q_error, the t-quantile, each state's
 record and its own error, `mean` and `error` of every number of the states' summaries),
-transport.png (the states' q(t), their mean q(t), and the ensemble's mean with its interval).
+transport.png (the states' q(t), their mean q(t), and the ensemble's mean with its interval),
+transport_experiments.png (the ensemble's mean in the laminar experiments' plane, with the
+errors between the states, when the states have the experiments' quantities).
 """
 import argparse
 import fcntl
