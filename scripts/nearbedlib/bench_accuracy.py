@@ -248,6 +248,15 @@ def solver_times(log):
             float(found[-1][1]) - float(found[0][1]))
 
 
+def finished_run(case):
+    """A finished run of the bedload case: its transport summary (transport.json) and the
+    solver's CPU and wall time over its time steps (solver_times)."""
+    import json
+    with open(os.path.join(case, "transport.json")) as f:
+        summary = json.load(f)
+    return (summary,) + solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+
+
 def bedload_state(root, setting, shift, end):
     """The run of a setting from one initial state in root/<label>_shift<shift>: a finished
     one with the same arguments is taken as it is, an unfinished one started afresh (the cost
@@ -259,10 +268,7 @@ def bedload_state(root, setting, shift, end):
 
 def bedload_row(root, setting, shift, end, case):
     """The ledger row of a finished run in case."""
-    import json
-    with open(os.path.join(case, "transport.json")) as f:
-        s = json.load(f)
-    cpu, wall = solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+    s, cpu, wall = finished_run(case)
     ch, cz = cells_per_diameter(setting.value("mesh"))
     err = s.get("q_uncertainty")
     return dict(kind="bedload", label=setting.label, axis=setting.axis, shift=shift, point="",

@@ -6,6 +6,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def _q_panel(ax, t, q, t_from, q_mean, q_err, steady, q_err_min=None):
     """q(t) with the averaging window, its mean and (steady) its uncertainty, or the lower
     bound of it where blocking finds no plateau."""
@@ -42,9 +48,7 @@ def plot_bedload(path, t, q, q_mean, z, vx, zflow, depth, u_of_z, title, t_from=
     ax2.set_xlim(min(0.0, float(np.min(vx))), 3.0 * max(float(np.max(vx)), 1e-12))
     ax2.legend(loc="best")
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_transport_series(path, t, q, t_from, q_mean, q_err, steady, title, q_err_min=None):
@@ -52,9 +56,7 @@ def plot_transport_series(path, t, q, t_from, q_mean, q_err, steady, title, q_er
     fig, ax = plt.subplots(figsize=(7, 4))
     _q_panel(ax, np.asarray(t), np.asarray(q), t_from, q_mean, q_err, steady, q_err_min)
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_profiles(path, zc, phi, phi_mobile, u_p, z_fluid, u_fluid, eps, z_bed, h_mobile,
@@ -85,9 +87,7 @@ def plot_profiles(path, zc, phi, phi_mobile, u_p, z_fluid, u_fluid, eps, z_bed, 
         ax.axhline(-h_mobile / d, color="m", ls="--", lw=1, label="base of the mobile layer")
         ax.legend(loc="best", fontsize=7)
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_laws(path, laws, galileo, points, title):
@@ -116,9 +116,7 @@ def plot_laws(path, laws, galileo, points, title):
     ax.set_ylabel(r"Einstein number $\Phi = q / \sqrt{(s-1) g D^3}$")
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_experiments(path, experiments, points, laws, title):
@@ -153,6 +151,4 @@ def plot_experiments(path, experiments, points, laws, title):
     ax.set_ylabel(r"velocity flux $q_v \nu / ((s-1) g D^3)$")
     ax.legend(loc="best", fontsize=7)
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)

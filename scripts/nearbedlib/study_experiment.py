@@ -15,14 +15,12 @@ from the ledger without running.
 
 Variants (VARIANTS): the preset's law A2 as it is, and one change each.
 """
-import json
 import math
 import os
 import signal
 
 from . import bedload_runs, ensemble, environment, experiment_measures
-from .bench_accuracy import solver_times
-from .study_filter import append_row, read_ledger
+from .study_filter import append_row, outcome_results, read_ledger
 
 LEDGER = environment.DATA / "experiment_runs.csv"
 COLUMNS = ["experiment", "variant", "shift", "end_s", "Sh", "Sh_error", "h_f_D", "Re_b", "q_f",
@@ -126,13 +124,11 @@ def run(args):
     failures = []
 
     def write(outcome):
-        state, case = outcome.state, outcome.state.directory
-        if outcome.returncode != 0:
-            failures.append(f"{case}: Allrun failed ({outcome.returncode}): see {outcome.log}")
+        results = outcome_results(outcome, failures)
+        if results is None:
             return
-        with open(os.path.join(case, "transport.json")) as f:
-            summary = json.load(f)
-        cpu, wall = solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+        summary, cpu, wall = results
+        state, case = outcome.state, outcome.state.directory
         row = ledger_row(args.experiment, which[state.name], state.shift, args.end, summary,
                          cpu, wall, case)
         append_row(args.ledger, COLUMNS, row, header)

@@ -33,7 +33,7 @@ from . import coupled_case as cc
 from . import ensemble, environment
 from . import study_fixed_particle as fixed
 from . import study_settling as settling
-from .bench_accuracy import solver_times
+from .bench_accuracy import finished_run
 
 FIXED_LEDGER = environment.DATA / "filter_fixed_particle.csv"
 BEDLOAD_LEDGER = environment.DATA / "filter_bedload_runs.csv"
@@ -62,6 +62,16 @@ def append_row(path, columns, row, header):
             f.write(header)
             csv.DictWriter(f, fieldnames=columns).writeheader()
         csv.DictWriter(f, fieldnames=columns).writerow(row)
+
+
+def outcome_results(outcome, failures):
+    """A study state's (summary, CPU, wall) as the ensemble's runner ends it (finished_run), or
+    None after adding its failure to failures."""
+    if outcome.returncode != 0:
+        failures.append(f"{outcome.state.directory}: Allrun failed ({outcome.returncode}): see "
+                        f"{outcome.log}")
+        return None
+    return finished_run(outcome.state.directory)
 
 
 @contextlib.contextmanager
@@ -166,7 +176,6 @@ def run_bedload(args):
     """The bedload states not in the ledger, through the ensemble's runner (a finished run of
     the same options is taken as it is, an unfinished one started afresh: its cost is of a
     whole run), --jobs at once; a row of the ledger as each ends."""
-    import json
     done = {(float(r["width"]), float(r["height"]), r["mesh"], float(r["shift"]),
              float(r["end_s"])) for r in read_ledger(args.bedload_ledger)}
     root = os.path.abspath(args.keep)
@@ -187,13 +196,11 @@ def run_bedload(args):
     failures = []
 
     def write(outcome):
-        state, case = outcome.state, outcome.state.directory
-        if outcome.returncode != 0:
-            failures.append(f"{case}: Allrun failed ({outcome.returncode}): see {outcome.log}")
+        results = outcome_results(outcome, failures)
+        if results is None:
             return
-        with open(os.path.join(case, "transport.json")) as f:
-            s = json.load(f)
-        cpu, wall = solver_times(os.path.join(case, "CFD", "log.nearbedFoam"))
+        s, cpu, wall = results
+        state, case = outcome.state, outcome.state.directory
         err = s.get("q_uncertainty")
         row = dict(width=args.width, height=args.height, mesh=meshes[state.name],
                    shift=state.shift, end_s=args.end, q=s["q"],
