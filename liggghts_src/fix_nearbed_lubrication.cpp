@@ -35,7 +35,8 @@ using nearbed::keywords::require_or_stop;
 
 FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
-  mu_(0.0), wall_(false), wall_z_(0.0), list_(NULL), trigger_(0.0), sums_step_(-1)
+  mu_(0.0), wall_(false), wall_z_(0.0), implicit_(true), list_(NULL), trigger_(0.0),
+  sums_step_(-1), moved_(0), reverse_load_(false)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = sums_[k] = 0.0;
   parse_arguments(narg, arg);
@@ -44,7 +45,8 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   size_vector = NELEMENTS;
   global_freq = 1;
   extvector = 1;
-  comm_reverse = 3;
+  comm_reverse = 3;  // the force on a ghost atom (its load: 1)
+  comm_forward = 1;  // the load of a ghost atom's owner
   // the fix rebuilds the neighbour list itself when an atom moved far enough (post_integrate)
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -92,6 +94,18 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       wall_z_ = number_or_stop(error, this, arg[iarg+2], "wall zplane", elevation);
       wall_ = true;
       iarg += 3;
+    } else if (strcmp(key, "step") == 0) {
+      require_or_stop(error, this, iarg, 1, narg, key, "implicit or explicit");
+      if (strcmp(arg[iarg+1], "implicit") == 0) {
+        implicit_ = true;
+      } else if (strcmp(arg[iarg+1], "explicit") == 0) {
+        implicit_ = false;
+      } else {
+        std::string msg = "keyword 'step': unknown step '" + std::string(arg[iarg+1])
+                          + "'; expected implicit or explicit";
+        error->fix_error(FLERR, this, msg.c_str());
+      }
+      iarg += 2;
     } else {
       error->fix_error(FLERR, this, ("unknown keyword '" + std::string(key) + "'").c_str());
     }
@@ -133,7 +147,8 @@ void FixNearbedLubrication::init()
   neighbor->requests[irequest]->gran = 1;
 
   check_neighbor_list();
-  check_time_step();
+  moved_ = moved_bit();
+  if (!implicit_) check_time_step();
 }
 
 void FixNearbedLubrication::init_list(int, NeighList *ptr)
@@ -170,8 +185,9 @@ void FixNearbedLubrication::check_neighbor_list()
 }
 
 /* ----------------------------------------------------------------------
-   the explicit step of the stiffest film, at the roughness: c dt / m* <= 1 (no film reverses an
-   approach); R/m of the moving particles bounds every pair and the wall (nearbed_lubrication_law.h)
+   step explicit: the stiffest film, at the roughness, needs c dt / m* <= 1 (no film reverses an
+   approach); R/m of the moving particles bounds every pair and the wall (nearbed_lubrication_law.h).
+   The implicit step has no such limit.
 ------------------------------------------------------------------------- */
 
 int FixNearbedLubrication::moved_bit() const
@@ -184,7 +200,7 @@ int FixNearbedLubrication::moved_bit() const
 
 void FixNearbedLubrication::check_time_step()
 {
-  const int moved = moved_bit();
+  const int moved = moved_;
   double q_local = 0.0;
   for (int i = 0; i < atom->nlocal; ++i)
     if ((atom->mask[i] & groupbit) && (atom->mask[i] & moved))
@@ -199,7 +215,8 @@ void FixNearbedLubrication::check_time_step()
         "c = 6 pi mu R_eff (1/roughness - 1/cutoff) (mu = %g, roughness %g, cutoff %g), dt = %g "
         "and R/m = %g of the moving particle with the largest R/m, above the limit 1 of the "
         "explicit step (the film would turn an approach into a rebound; unstable from 2): set a "
-        "roughness of at least %g or a time step below %g",
+        "roughness of at least %g or a time step below %g, or take the implicit step (step "
+        "implicit, the default), stable at any roughness",
         ratio, mu_, film_.roughness, film_.cutoff, dt, q,
         film::roughness_for_ratio(mu_, film_.cutoff, dt, q, 1.0), dt / ratio);
     error->fix_error(FLERR, this, msg.c_str());
@@ -250,32 +267,22 @@ void FixNearbedLubrication::post_force(int)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = 0.0;
   sums_step_ = -1;
-  const bool newton = force->newton_pair;
-  if (newton) ghost_force_.assign(3 * (atom->nlocal + atom->nghost), 0.0);
-
-  apply_pair_films();
-  if (wall_) apply_wall_films();
-
-  if (newton) {
-    comm->reverse_comm_fix(this);
-    double **f = atom->f;
-    for (int i = 0; i < atom->nlocal; ++i)
-      for (int d = 0; d < 3; ++d) f[i][d] += ghost_force_[3*i+d];
-  }
+  pair_films_.clear();
+  wall_films_.clear();
+  find_pair_films();
+  if (wall_) find_wall_films();
+  if (implicit_) compute_loads();
+  apply_films();
 }
 
-//- Every pair of the group within the cut-off: the force on each atom this rank owns (and, with
-//  newton on, on the ghost, summed into its owner). With newton off a pair with a ghost atom is
-//  in the lists of both ranks (and of both periodic images on one rank): each applies the force
-//  to its own atom and counts half the film.
-void FixNearbedLubrication::apply_pair_films()
+//- Every pair of the group within the cut-off that this rank applies: with newton off a pair
+//  with a ghost atom is in the lists of both ranks (and of both periodic images on one rank),
+//  each applies the force to its own atom; with newton on it is in one list.
+void FixNearbedLubrication::find_pair_films()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const bool newton = force->newton_pair;
-
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
@@ -292,40 +299,88 @@ void FixNearbedLubrication::apply_pair_films()
       const double r = sqrt(rsq);
       const double c = film::damping(mu_, r_eff, r - radsum, film_);
       if (c == 0.0) continue;  // an overlap: the contact acts alone
-      const double n[3] = {dx / r, dy / r, dz / r};
-      const double v_n = (v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1]
-                         + (v[i][2] - v[j][2]) * n[2];
-      const double fn = film::normal_force(c, v_n);
-      for (int d = 0; d < 3; ++d) f[i][d] += fn * n[d];
-      if (j < nlocal) {
-        for (int d = 0; d < 3; ++d) f[j][d] -= fn * n[d];
-      } else if (newton) {
-        for (int d = 0; d < 3; ++d) ghost_force_[3*j+d] -= fn * n[d];
-      }
-      const double share = (j < nlocal || newton) ? 1.0 : 0.5;
-      local_[PAIR_FILMS] += share;
-      local_[POWER] += share * film::dissipated_power(c, v_n);
+      pair_films_.push_back(PairFilm{i, j, c, {dx / r, dy / r, dz / r}});
     }
   }
 }
 
 //- The film between each local particle of the group and the plane z = Z0 (R_eff = R), on
 //  either side of it.
-void FixNearbedLubrication::apply_wall_films()
+void FixNearbedLubrication::find_wall_films()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double above = x[i][2] - wall_z_;
     const double side = above >= 0.0 ? 1.0 : -1.0;
     const double radius = atom->radius[i];
     const double c = film::damping(mu_, radius, side * above - radius, film_);
-    if (c == 0.0) continue;
-    const double v_n = side * v[i][2];
+    if (c != 0.0) wall_films_.push_back(WallFilm{i, c, side});
+  }
+}
+
+//- D = (dt/m) sum of c of every atom's films, on its owner and then on its ghosts: each rank
+//  adds a film to the atoms it applies it to (with newton on the ghost's share goes back to
+//  its owner), so that every owner holds all of its atom's films.
+void FixNearbedLubrication::compute_loads()
+{
+  const int nlocal = atom->nlocal;
+  const bool newton = force->newton_pair;
+  load_.assign(nlocal + atom->nghost, 0.0);
+  for (const PairFilm &p : pair_films_) {
+    load_[p.i] += p.c;
+    if (p.j < nlocal || newton) load_[p.j] += p.c;
+  }
+  for (const WallFilm &w : wall_films_) load_[w.i] += w.c;
+  if (newton) {
+    reverse_load_ = true;
+    comm->reverse_comm_fix(this);
+    reverse_load_ = false;
+  }
+  const double dt = update->dt;
+  for (int i = 0; i < nlocal; ++i)
+    load_[i] = (atom->mask[i] & moved_) ? load_[i] * dt / atom->rmass[i] : 0.0;
+  comm->forward_comm_fix(this);
+}
+
+//- The forces of the films (through the implicit step unless explicit), the counts and the
+//  power the applied forces dissipate.
+void FixNearbedLubrication::apply_films()
+{
+  double **v = atom->v, **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const bool newton = force->newton_pair;
+  if (newton) ghost_force_.assign(3 * (nlocal + atom->nghost), 0.0);
+
+  for (const PairFilm &p : pair_films_) {
+    const int i = p.i, j = p.j;
+    const double c = implicit_ ? film::implicit_damping(p.c, load_[i], load_[j]) : p.c;
+    const double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
+                       + (v[i][2] - v[j][2]) * p.n[2];
     const double fn = film::normal_force(c, v_n);
-    f[i][2] += side * fn;
+    for (int d = 0; d < 3; ++d) f[i][d] += fn * p.n[d];
+    if (j < nlocal) {
+      for (int d = 0; d < 3; ++d) f[j][d] -= fn * p.n[d];
+    } else if (newton) {
+      for (int d = 0; d < 3; ++d) ghost_force_[3*j+d] -= fn * p.n[d];
+    }
+    const double share = (j < nlocal || newton) ? 1.0 : 0.5;
+    local_[PAIR_FILMS] += share;
+    local_[POWER] += share * film::dissipated_power(c, v_n);
+  }
+  for (const WallFilm &w : wall_films_) {
+    const double c = implicit_ ? film::implicit_damping(w.c, load_[w.i], 0.0) : w.c;
+    const double v_n = w.side * v[w.i][2];
+    const double fn = film::normal_force(c, v_n);
+    f[w.i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
     local_[POWER] += film::dissipated_power(c, v_n);
+  }
+
+  if (newton) {
+    comm->reverse_comm_fix(this);
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) f[i][d] += ghost_force_[3*i+d];
   }
 }
 
@@ -334,6 +389,10 @@ void FixNearbedLubrication::apply_wall_films()
 int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (reverse_load_) {
+    for (int i = first; i < first + n; ++i) buf[m++] = load_[i];
+    return 1;
+  }
   for (int i = first; i < first + n; ++i)
     for (int d = 0; d < 3; ++d) buf[m++] = ghost_force_[3*i+d];
   return 3;
@@ -342,8 +401,23 @@ int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (reverse_load_) {
+    for (int k = 0; k < n; ++k) load_[list[k]] += buf[m++];
+    return;
+  }
   for (int k = 0; k < n; ++k)
     for (int d = 0; d < 3; ++d) ghost_force_[3*list[k]+d] += buf[m++];
+}
+
+int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int k = 0; k < n; ++k) buf[k] = load_[list[k]];
+  return 1;
+}
+
+void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; ++k) load_[first + k] = buf[k];
 }
 
 //- The sums of the last step over all ranks, reduced once per step when an output asks.
@@ -358,5 +432,6 @@ double FixNearbedLubrication::compute_vector(int n)
 
 double FixNearbedLubrication::memory_usage()
 {
-  return sizeof(double) * (x_built_.capacity() + ghost_force_.capacity());
+  return sizeof(double) * (x_built_.capacity() + ghost_force_.capacity() + load_.capacity())
+         + sizeof(PairFilm) * pair_films_.capacity() + sizeof(WallFilm) * wall_films_.capacity();
 }

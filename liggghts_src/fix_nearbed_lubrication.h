@@ -4,8 +4,10 @@
    The normal squeeze-film force between the particles of the group (moving and static alike)
    and between a particle and a plane wall z = Z0, below a cut-off gap and down to a roughness
    gap, in a fluid of dynamic viscosity mu. The law is nearbed_lubrication_law.h; this fix finds
-   the films (a granular neighbour list that it keeps complete up to the cut-off), applies the
-   force to each pair once and sums what it reports.
+   the films (a granular neighbour list that it keeps complete up to the cut-off), takes each
+   film's damping through the implicit step (the particles' loads: a reverse and a forward
+   communication) or as it is (step explicit), applies the force to each pair once and sums
+   what it reports.
 
    Doc page: doc/fix_nearbed_lubrication.txt (every error of the fix is listed there)
 ---------------------------------------------------------------------- */
@@ -46,6 +48,8 @@ class FixNearbedLubrication : public Fix {
   double compute_vector(int);
   int pack_reverse_comm(int, int, double *);
   void unpack_reverse_comm(int, int *, double *);
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
   double memory_usage();
 
  private:
@@ -54,6 +58,7 @@ class FixNearbedLubrication : public Fix {
   nearbed::lubrication::Settings film_;
   bool wall_;
   double wall_z_;
+  bool implicit_;  // step implicit (the default) or explicit
   std::set<std::string> given_;
 
   // the neighbour list, kept complete up to the cut-off: positions of the local atoms at its
@@ -64,6 +69,17 @@ class FixNearbedLubrication : public Fix {
 
   // newton on: the force on ghost atoms, summed into their owners
   std::vector<double> ghost_force_;
+
+  // the films of this step: pairs (atoms, damping c, unit normal from j to i) and walls (atom,
+  // c, side), and each atom's load D = (dt/m) sum of c (local and ghost atoms; 0 for the
+  // atoms no integrator moves) that the implicit step divides by
+  struct PairFilm { int i, j; double c, n[3]; };
+  struct WallFilm { int i; double c, side; };
+  std::vector<PairFilm> pair_films_;
+  std::vector<WallFilm> wall_films_;
+  std::vector<double> load_;
+  int moved_;            // group bits of the integrated atoms (set at init)
+  bool reverse_load_;    // the reverse communication carries the load (else the forces)
 
   // per step on this rank: films between particles (a film with a ghost atom counts half with
   // newton off, both ranks see it), films on the wall, dissipated power; reduced on demand
@@ -76,8 +92,10 @@ class FixNearbedLubrication : public Fix {
   void check_time_step();
   int moved_bit() const;
   void store_positions();
-  void apply_pair_films();
-  void apply_wall_films();
+  void find_pair_films();
+  void find_wall_films();
+  void compute_loads();
+  void apply_films();
 };
 
 }

@@ -82,6 +82,21 @@ inline double step_ratio(double mu, const Settings &s, double dt, double radius_
   return max_damping_per_radius(mu, s) * dt * radius_over_mass;
 }
 
+//- The film's load on a particle over a step, D_i = (dt/m_i) sum of c over its films (0 for a
+//  particle that no integrator moves). The implicit step applies to each film
+//      c_step = c / (1 + D_i + D_j)   (D_j = 0 for the wall and a static particle),
+//  which for a lone film is the backward-Euler step of m* dv_n/dt = -c v_n:
+//  v_n <- v_n / (1 + c dt/m*), since c dt/m* = c dt/m_i + c dt/m_j = D_i + D_j; it never turns
+//  an approach into a rebound, however stiff the film. With many films, the largest rate of the
+//  films' damping, max over v of (sum_films c_step (dv . n)^2) / (v . M v), is at most
+//  2 max_i (dt/m_i) sum_j c_step,ij / dt (|dv . n|^2 <= 2 (|v_i|^2 + |v_j|^2)), and
+//  (dt/m_i) sum_j c_step,ij <= D_i / (1 + D_i) < 1: the step stays stable (each mode's factor
+//  above -1) at any roughness and time step. Films that the step resolves (D << 1) keep c.
+inline double implicit_damping(double c, double load_i, double load_j)
+{
+  return c / (1.0 + load_i + load_j);
+}
+
 //- The smallest roughness (over R_eff) whose step ratio is `ratio` at this dt and R/m.
 inline double roughness_for_ratio(double mu, double cutoff, double dt, double radius_over_mass,
                                   double ratio)

@@ -32,7 +32,8 @@ VARIANTS = {
     "standard": (["-model", "standard"], "the free sphere's drag (no wall correction)"),
     "ewy": (["-model", "ewy"], "the hindered drag of Ergun and Wen & Yu (the bed's solid "
                                "fraction, no wall correction)"),
-    "lubrication": (["-lubrication", "1"], "the squeeze film (fix nearbed/lubrication) with "
+    "lubrication": (["-lubrication", "1"], "the squeeze film (fix nearbed/lubrication, the "
+                                           "implicit step at the roughness 1e-3 R_eff) with "
                                            "the dry restitution 0.97"),
     "filter": (["-filter", "2"], "the particle filter, 2 D along x and y"),
     "filter-stokeslet": (["-filter", "2", "-selfinduced", "stokeslet"],
@@ -40,9 +41,21 @@ VARIANTS = {
     "cells-z2": (["-mesh", "16x8x45"], "cells of half the height (1 D x 1 D x 0.5 D)"),
     "lubrication-standard": (["-lubrication", "1", "-model", "standard"],
                              "the squeeze film and the free sphere's drag"),
-    "lubrication-fine": (["-lubrication", "1", "-dt", "6e-6"],
-                         "the squeeze film at a DEM step of 6e-6 s, whose stable roughness is "
-                         "0.0125 R_eff (0.032 at 2e-5 s)"),
+    "lubrication-dt": (["-lubrication", "1", "-dt", "1e-5"],
+                       "the squeeze film at half the DEM step (1e-5 s): the step's convergence"),
+    "lubrication-rough": (["-lubrication", "1", "-roughness", "0.0322"],
+                          "the squeeze film (implicit step) at the roughness the explicit step "
+                          "needs at 2e-5 s, 0.0322 R_eff"),
+    "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
+                             "the squeeze film through the explicit step, whose stable roughness "
+                             "at 2e-5 s is 0.0322 R_eff"),
+    "lubrication-explicit-standard": (["-lubrication", "1", "-lubstep", "explicit", "-model",
+                                       "standard"],
+                                      "the explicit film (roughness 0.0322 R_eff) and the free "
+                                      "sphere's drag"),
+    "lubrication-explicit-fine": (["-lubrication", "1", "-lubstep", "explicit", "-dt", "6e-6"],
+                                  "the explicit film at a DEM step of 6e-6 s, whose stable "
+                                  "roughness is 0.0125 R_eff"),
 }
 
 

@@ -35,8 +35,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-mesh NXxNYxNZ] [-voidfraction centre|divided] [-shift D] [-filter D] "
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
-         "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-selfinduced none|stokeslet] "
-         "[-only bed]")
+         "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] "
+         "[-lubstep implicit|explicit] [-selfinduced none|stokeslet] [-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
@@ -63,6 +63,7 @@ def option_error(option, value, expected, usage=True):
 
 FILTER = ("the filter's standard deviation in grain diameters, 0 or more and below 100 "
           "(default 0: off)")
+ROUGHNESS = "a gap over R_eff above 0 and below the film's cut-off 0.1 (default 1e-3)"
 BAD_OPTIONS = [
     ("-theta", "abc", "a Shields number of 0 or more (default 0.3; 0: no flow)"),
     ("-theta", "-1", "a Shields number of 0 or more (default 0.3; 0: no flow)"),
@@ -73,6 +74,12 @@ BAD_OPTIONS = [
     ("-np", "1.5", "a whole number of MPI ranks (1, 2, ...; default 2)"),
     ("-lubrication", "on", "0 (off) or 1 (the squeeze film of fix nearbed/lubrication, with "
                            "the dry restitution of glass)"),
+    ("-lubstep", "backward", "implicit (the film through the implicit step, stable at any "
+                             "roughness) or explicit (the roughness raised to the DEM step's "
+                             "limit)"),
+    ("-roughness", "0", ROUGHNESS),
+    ("-roughness", "0.1", ROUGHNESS),
+    ("-roughness", "fine", ROUGHNESS),
     ("-selfinduced", "stokes", "none or stokeslet (the grains' own disturbance taken out of the "
                                "velocity they read: docs/coupling.md, \"The particle's own "
                                "disturbance\")"),
@@ -101,6 +108,16 @@ def test_stokeslet_needs_the_filter(case):
         "the bed only through the filter's kernel; without it, it is the cells' estimate for "
         "isolated grains, which rocks the packed bed (docs/coupling.md, \"The particle's own "
         "disturbance\"): give -filter D as well (e.g. -filter 2)\n")
+
+
+@pytest.mark.parametrize("option,value", [("-roughness", "0.01"), ("-lubstep", "explicit")])
+def test_film_settings_need_the_film(case, option, value):
+    """The film's roughness and step without the film (-lubrication 0, the default): refused
+    rather than ignored."""
+    out = allrun(case, option, value)
+    assert (out.returncode, out.stdout) == (1, "")
+    assert out.stderr == (f"Allrun: {option} without -lubrication 1: it sets the squeeze film, "
+                          f"which is off; {USAGE}\n")
 
 
 def test_only_bed_stops_once_the_bed_is_there(case):

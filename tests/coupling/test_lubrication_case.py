@@ -1,27 +1,40 @@
 """cases/bedload with -lubrication 1: the DEM script sets up fix nearbed/lubrication for the
 case's grains, fluid and floor (DEM/lubrication.include: mu = rho_f nu, the floor at z = 0, the
-roughness raised to what the DEM step keeps stable) and the contacts take the dry restitution of
-glass (0.97, DEM/grains.include restitution_dry) instead of the wet 0.1; a short coupled run
-with it starts, runs and is analysed."""
+implicit step at the roughness asked, or with -lubstep explicit the roughness raised to what the
+DEM step keeps stable) and the contacts take the dry restitution of glass (0.97,
+DEM/grains.include restitution_dry) instead of the wet 0.1; a short coupled run with it starts,
+runs and is analysed."""
 import math
 import re
+
+import pytest
 
 from nearbedlib import bedload_runs
 
 
-def test_lubrication_option_sets_up_the_film_and_dry_contacts(tmp_path):
+@pytest.mark.parametrize("options,step", [([], "implicit"),
+                                          (["-lubstep", "explicit"], "explicit"),
+                                          (["-roughness", "0.004"], "implicit")])
+def test_lubrication_option_sets_up_the_film_and_dry_contacts(tmp_path, options, step):
     case = bedload_runs.fresh_copy(tmp_path / "bedload")
-    out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-lubrication", "1"])
+    out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-lubrication", "1"]
+                                  + options)
     assert out.returncode == 0, out.stdout[-3000:]
     log = (case / "DEM" / "log.liggghts").read_text()
     line = re.search(r"^lubrication: mu=(\S+) Pa s, cutoff (\S+) R_eff, roughness (\S+) R_eff "
-                     r"\(asked (\S+); the time step (\S+) s is stable from (\S+) R_eff\), floor at "
-                     r"z=(\S+)$", log, re.M)
+                     r"\(asked (\S+)\), step (\S+) \(the explicit step is stable from (\S+) "
+                     r"R_eff at (\S+) s\), floor at z=(\S+)$", log, re.M)
     assert line, "the lubrication line of the DEM log"
-    mu, cutoff, rough, asked, dt, stable, floor = line.groups()
+    mu, cutoff, rough, asked, got_step, stable, dt, floor = line.groups()
     assert abs(float(mu) - 1000 * 1e-4) < 1e-12          # rho_f nu of DEM/grains.include
-    assert float(cutoff) == 0.1 and float(asked) == 1e-3 and float(dt) == 2e-5
-    assert float(rough) == float(stable) > float(asked)   # raised to the stable roughness
+    want_asked = float(options[1]) if "-roughness" in options else 1e-3
+    assert float(cutoff) == 0.1 and float(asked) == want_asked and float(dt) == 2e-5
+    assert got_step == step
+    assert float(stable) > float(asked)
+    if step == "explicit":
+        assert float(rough) == float(stable)   # raised to the stable roughness
+    else:
+        assert float(rough) == float(asked)    # the implicit step takes it as it is
     assert float(floor) == 0.0
     # the stable roughness by hand: the explicit film at it, 6 pi mu dt (R/m) / (1/h_r -
     # 1/h_cut) = 0.9, R/m = 3/(4 pi rho_p r^2) of the smallest grain, r = D (1 - poly)/2

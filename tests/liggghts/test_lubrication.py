@@ -11,7 +11,11 @@ Cox & Brenner (1967) with the cut-off term of Biegert et al. (2017)
   roughness and linear below it, down to contact and through the overlap (no force there),
   with an error that halves with the time step;
 - the same forces and counts on 1 and 2 ranks with pairs across the processor and the periodic
-  boundaries, with newton off and on, and after write_restart/read_restart in a new process.
+  boundaries, with newton off and on, and after write_restart/read_restart in a new process;
+- the implicit step (the default): on integrated particles each film's force is
+  c/(1 + D_i + D_j), D = (dt/m) sum of c over a particle's films, typed again here for a row
+  of spheres with two films each across the processor boundary (1 and 2 ranks, newton off and
+  on); at 10 times the explicit step's limit the row's kinetic energy falls at every step.
 """
 import math
 import re
@@ -192,14 +196,14 @@ def test_overlap_has_no_film(tmp_path):
     assert np.array_equal(got[True], got[False])
 
 
-def wall_approach(dt, u0, h0, steps, every):
+def wall_approach(dt, u0, h0, steps, every, step="implicit"):
     """Dumped (gap, approach speed) of a sphere released towards the wall z = 0 at gap h0."""
     return "\n".join([
         box_header(),
         f"create_atoms 1 single 0.01 0.01 {R + h0!r} units box",
         f"set group all diameter {2 * R} density {DENSITY}",
         f"set atom 1 vz {-u0!r}",
-        f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0",
+        f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0 step {step}",
         "fix integr all nve/sphere",
         f"timestep {dt!r}",
         lc.dump_line(every, "dump.f", COLS),
@@ -218,17 +222,18 @@ def exact_wall_speed(h, u0, h0):
     return u
 
 
-def test_sphere_released_towards_the_wall(tmp_path):
+@pytest.mark.parametrize("step", ["implicit", "explicit"])
+def test_sphere_released_towards_the_wall(tmp_path, step):
     """u0 = 2 m/s from h0 = 0.08 R: the film takes 1.29 m/s down to the roughness and 0.36 m/s
     below it (contact after 23 us); the sphere passes through the plane (no contact model at
-    the wall here), where no film acts and the speed stays."""
+    the wall here), where no film acts and the speed stays. Both steps converge to it."""
     u0, h0 = 2.0, 0.08 * R
     errors = []
     for dt, every in ((2e-9, 50), (1e-9, 100)):
         d = tmp_path / f"dt{dt:g}"
         d.mkdir()
         steps = int(round(3e-5 / dt))
-        lc.run(wall_approach(dt, u0, h0, steps, every), d)
+        lc.run(wall_approach(dt, u0, h0, steps, every, step), d)
         frames = lc.read_dump(d / "dump.f")
         gap = np.array([f[1]["z"][0] - R for f in frames])
         speed = np.array([-f[1]["vz"][0] for f in frames])
@@ -308,3 +313,92 @@ def test_list_reaches_the_cutoff(tmp_path):
     builds = int(re.findall(r"^Neighbor list builds = (\d+)", out.stdout, re.M)[-1])
     # every 1.25e-5 m that an atom moves, 0.5 m/s x 5e-7 s a step: 50 steps
     assert builds >= 600 // 50 - 1
+
+
+# A row of 8 spheres along x across x = L/2 (the processor boundary of 2 ranks), each gap below
+# the roughness or between it and the cut-off, moving so slowly that no gap closes within the
+# run (the films stop them first): every inner sphere has two films
+ROW_GAPS = [0.5e-3, 2e-3, 0.3e-3, 0.01, 0.8e-3, 0.05, 0.6e-3]  # over R_eff = R/2
+ROW_VX = [1e-4, -2e-4, 0.5e-4, 1.5e-4, -1e-4, 0.0, 2e-4, -0.5e-4]
+ROW_DT = 2e-5
+
+
+def row_positions():
+    x = [L / 2 - 3.5 * 2 * R]
+    for eps in ROW_GAPS:
+        x.append(x[-1] + 2 * R + eps * R / 2)
+    return x
+
+
+def row_script(steps, processors="* * *", newton="off", step=""):
+    lines = [box_header(processors, newton)]
+    for x in row_positions():
+        lines.append(f"create_atoms 1 single {x!r} 0.01 0.01 units box")
+    lines.append(f"set group all diameter {2 * R!r} density {DENSITY}")
+    for i, vx in enumerate(ROW_VX):
+        lines.append(f"set atom {i + 1} vx {vx!r} vy {0.3 * vx!r}")
+    lines += [f"fix lub all nearbed/lubrication mu {MU} {step}", "fix integr all nve/sphere",
+              f"timestep {ROW_DT!r}", lc.dump_line(1, "dump.f", COLS + ["mass"]),
+              f"run {steps}"]
+    return "\n".join(lines) + "\n"
+
+
+def implicit_row_forces():
+    """fx at the start of the row: c_k/(1 + D_k + D_k+1) (v_k+1 - v_k) on sphere k, and the
+    opposite on k + 1, with D = (dt/m) sum of the films' c of each sphere."""
+    m = DENSITY * 4 / 3 * math.pi * R ** 3
+    c = [film_damping(R / 2, eps * R / 2) for eps in ROW_GAPS]
+    load = [0.0] * len(ROW_VX)
+    for k, ck in enumerate(c):
+        load[k] += ck * ROW_DT / m
+        load[k + 1] += ck * ROW_DT / m
+    fx = np.zeros(len(ROW_VX))
+    for k, ck in enumerate(c):
+        f = ck / (1 + load[k] + load[k + 1]) * (ROW_VX[k + 1] - ROW_VX[k])
+        fx[k] += f
+        fx[k + 1] -= f
+    return fx, max(ck * ROW_DT * 2 / m for ck in c)
+
+
+@pytest.mark.parametrize("nprocs,newton", [(1, "off"), (2, "off"), (2, "on")])
+def test_implicit_films_of_a_row(tmp_path, nprocs, newton):
+    lc.run(row_script(0, "2 1 1" if nprocs == 2 else "1 1 1", newton), tmp_path, nprocs=nprocs)
+    frame = lc.read_dump(tmp_path / "dump.f")[-1][1]
+    want, stiffest = implicit_row_forces()
+    assert stiffest > 10  # c dt/m* of the stiffest film: the explicit step would be refused
+    assert np.allclose(frame["fx"], want, rtol=1e-9, atol=1e-12 * np.abs(want).max())
+    # the films are along x only
+    assert np.all(frame["fy"] == 0) and np.all(frame["fz"] == 0)
+    x = np.asarray(frame["x"])
+    assert np.any(x < L / 2) and np.any(x > L / 2)
+
+
+def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path):
+    """40 steps of the row at c dt/m* up to 14 (explicit: unstable from 2): the kinetic energy
+    falls at every step, no gap closes, and 2 ranks follow 1 rank to round-off."""
+    runs = {}
+    for nprocs in (1, 2):
+        d = tmp_path / f"np{nprocs}"
+        d.mkdir()
+        lc.run(row_script(40, "2 1 1" if nprocs == 2 else "1 1 1"), d, nprocs=nprocs)
+        runs[nprocs] = lc.read_dump(d / "dump.f")
+    frames = runs[1]
+
+    def relative_energy(frame):
+        # the films act along x between the spheres: the row's own motion along x (the motion
+        # of its centre of mass and along y are no film's business)
+        m, vx = np.asarray(frame["mass"]), np.asarray(frame["vx"])
+        return 0.5 * np.sum(m * (vx - np.sum(m * vx) / np.sum(m)) ** 2)
+    energy = np.array([relative_energy(f[1]) for f in frames])
+    print("the row's kinetic energy over the first:", energy[:6] / energy[0],
+          energy[-1] / energy[0])
+    assert np.all(np.diff(energy) < 0)
+    # the stiff films stop their pairs within a step; the softest (gap 0.05 R_eff, c dt/m* =
+    # 0.14) takes tens of steps: a twentieth is left after 40
+    assert energy[-1] < 0.1 * energy[0]
+    for _, frame in frames:
+        x = np.asarray(frame["x"])
+        assert np.all(np.diff(x) > 2 * R)  # every gap stays open
+    for (_, a), (_, b) in zip(runs[1], runs[2]):
+        assert np.allclose(a["x"], b["x"], rtol=0, atol=1e-15)
+        assert np.allclose(a["vx"], b["vx"], rtol=1e-9, atol=1e-12 * max(map(abs, ROW_VX)))

@@ -28,6 +28,10 @@ ARGUMENTS = [
     ("mu 0.1 wall zplane",
      "keyword 'wall zplane': missing value(s), expected the wall elevation Z0"),
     ("mu 0.1 wall zplane low", "keyword 'wall zplane': expected the wall elevation Z0, got 'low'"),
+    ("mu 0.1 step", "keyword 'step': missing value(s), expected implicit or explicit"),
+    ("mu 0.1 step backward", "keyword 'step': unknown step 'backward'; expected implicit or "
+                             "explicit"),
+    ("mu 0.1 step implicit step explicit", "keyword 'step' given twice"),
     ("mu 0.1 colour red", "unknown keyword 'colour'"),
 ]
 
@@ -59,7 +63,8 @@ def test_skin_must_reach_the_cutoff(tmp_path):
 def test_time_step_too_long_for_the_roughness(tmp_path):
     # 6 pi 0.1 (1/1e-3 - 1/0.1) 2e-5 x R/m, R/m = 5e-4/(2500 pi/6 1e-9) = 381.972: 14.256;
     # the roughness 1/(1/(6 pi 0.1 2e-5 381.972) + 1/0.1) = 0.0125874, the step 2e-5/14.256
-    out = lc.run(one_sphere(box_header(), extra="fix integr all nve/sphere\ntimestep 2e-5\n"),
+    out = lc.run(one_sphere(box_header(), "mu 0.1 step explicit",
+                            extra="fix integr all nve/sphere\ntimestep 2e-5\n"),
                  tmp_path, check=False)
     assert out.returncode != 0
     assert (PREFIX + "the squeeze film at the roughness is too stiff for the time step: "
@@ -67,7 +72,14 @@ def test_time_step_too_long_for_the_roughness(tmp_path):
             "roughness 0.001, cutoff 0.1), dt = 2e-05 and R/m = 381.972 of the moving particle "
             "with the largest R/m, above the limit 1 of the explicit step (the film would turn an "
             "approach into a rebound; unstable from 2): set a roughness of at least 0.0125874 or "
-            "a time step below 1.40292e-06") in out.stdout, out.stdout[-2000:]
+            "a time step below 1.40292e-06, or take the implicit step (step implicit, the "
+            "default), stable at any roughness") in out.stdout, out.stdout[-2000:]
+
+
+def test_implicit_step_has_no_time_step_limit(tmp_path):
+    # the same sphere and step with the default (implicit) step: it runs
+    lc.run(one_sphere(box_header(), extra="fix integr all nve/sphere\ntimestep 2e-5\n"),
+           tmp_path)
 
 
 def test_static_particles_set_no_time_step_limit(tmp_path):

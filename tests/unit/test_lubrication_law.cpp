@@ -128,3 +128,80 @@ TEST(LubricationLaw, StepRatioAndStableRoughness)
   EXPECT_GT(stable.roughness, s.roughness);
   EXPECT_LT(stable.roughness, s.cutoff);
 }
+
+// The implicit step of a lone film is backward Euler of m* dv/dt = -c v: one step of the
+// applied force c_step = c/(1 + D_i + D_j), D = c dt/m, gives v/(1 + c dt/m*), m* = m_i m_j /
+// (m_i + m_j), for two moving spheres of unequal masses and for a sphere against the wall (D_j
+// = 0); it reverses no approach even at c dt/m* = 1e6, and a resolved film (c dt/m* = 1e-9)
+// keeps its c to 1e-9.
+TEST(LubricationLaw, ImplicitStepOfALoneFilmIsBackwardEuler)
+{
+  const double m_i = 2.6e-6, m_j = 0.7e-6, dt = 2e-5;
+  for (double stiffness : {1e-9, 0.3, 1.0, 14.3, 1e6}) {  // c dt/m* of the pair
+    const double m_star = m_i * m_j / (m_i + m_j);
+    const double c = stiffness * m_star / dt;
+    const double d_i = c * dt / m_i, d_j = c * dt / m_j;
+    const double c_step = film::implicit_damping(c, d_i, d_j);
+    const double v_n = -0.01;  // approaching
+    // the explicit update of both velocities under the force -c_step v_n
+    const double dv_i = -c_step * v_n * dt / m_i, dv_j = c_step * v_n * dt / m_j;
+    const double v_after = v_n + dv_i - dv_j;
+    // v_n + dv_i - dv_j cancels to 1/(1 + stiffness) of v_n: rounding of 1e-16 (1 + stiffness)
+    const double tol = 1e-14 * (1.0 + stiffness);
+    EXPECT_LT(rel_err(v_after, v_n / (1.0 + stiffness)), tol) << stiffness;
+    EXPECT_LT(v_after, 0.0) << stiffness;  // still approaching, slower
+    // the wall: m* = m_i, D_j = 0
+    const double c_wall = stiffness * m_i / dt;
+    const double c_wall_step = film::implicit_damping(c_wall, c_wall * dt / m_i, 0.0);
+    const double v_wall = v_n - c_wall_step * v_n * dt / m_i;
+    EXPECT_LT(rel_err(v_wall, v_n / (1.0 + stiffness)), tol) << stiffness;
+  }
+  EXPECT_LT(rel_err(film::implicit_damping(5.0, 1e-9, 0.0), 5.0), 1.1e-9);
+}
+
+// Many films at once: a row of 6 spheres of unequal masses along x, each film between
+// neighbours (and the first one's with a wall) of its own stiffness up to c dt/m* = 1e3, the
+// velocities updated from the films' forces of the current ones (the fix's step). With the
+// implicit films the kinetic energy falls at every step; the explicit films (c_step = c) make
+// it grow a hundredfold within 3 steps (unstable from c dt/m* = 2).
+TEST(LubricationLaw, ImplicitStepOfManyFilmsIsStable)
+{
+  const int n = 6;
+  const double dt = 1.0;
+  const double mass[n] = {1.0, 0.3, 2.0, 0.7, 1.0, 5.0};
+  const double stiffness[n] = {1e3, 40.0, 1e3, 3.0, 250.0, 0.5};  // film k: k-1 and k (k = 0: wall)
+  auto step_energy = [&](bool implicit, int steps) {
+    double v[n] = {0.3, -1.0, 0.8, 0.1, -0.6, 0.2};
+    double c[n], load[n] = {0};
+    for (int k = 0; k < n; ++k) {
+      const double m_star = k == 0 ? mass[0] : mass[k-1] * mass[k] / (mass[k-1] + mass[k]);
+      c[k] = stiffness[k] * m_star / dt;
+      load[k] += c[k] * dt / mass[k];
+      if (k > 0) load[k-1] += c[k] * dt / mass[k-1];
+    }
+    double energy = 0.0;
+    for (int k = 0; k < n; ++k) energy += 0.5 * mass[k] * v[k] * v[k];
+    double before = energy, ratio = 0.0;
+    for (int s = 0; s < steps; ++s) {
+      double f[n] = {0};
+      for (int k = 0; k < n; ++k) {
+        const double load_other = k == 0 ? 0.0 : load[k-1];
+        const double ck = implicit ? film::implicit_damping(c[k], load[k], load_other) : c[k];
+        const double v_n = k == 0 ? v[0] : v[k] - v[k-1];  // wall below particle 0
+        f[k] -= ck * v_n;
+        if (k > 0) f[k-1] += ck * v_n;
+      }
+      energy = 0.0;
+      for (int k = 0; k < n; ++k) {
+        v[k] += f[k] * dt / mass[k];
+        energy += 0.5 * mass[k] * v[k] * v[k];
+      }
+      if (implicit) EXPECT_LT(energy, before) << "step " << s;
+      ratio = energy / before;
+      if (implicit) before = energy;
+    }
+    return ratio;
+  };
+  step_energy(true, 200);
+  EXPECT_GT(step_energy(false, 3), 100.0);
+}
