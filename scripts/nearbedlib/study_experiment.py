@@ -41,6 +41,10 @@ VARIANTS = {
     "cells-z2": (["-mesh", "16x8x45"], "cells of half the height (1 D x 1 D x 0.5 D)"),
     "lubrication-standard": (["-lubrication", "1", "-model", "standard"],
                              "the squeeze film and the free sphere's drag"),
+    "lubrication-origin": (["-lubrication", "1", "-bedlevel", "0.5"],
+                           "the squeeze film, and the law's bed surface at the solid fraction "
+                           "0.5, about the level where the fluid's velocity over the bed "
+                           "extrapolates to zero (0.6 D below the 0.3 level)"),
     "lubrication-dt": (["-lubrication", "1", "-dt", "1e-5"],
                        "the squeeze film at half the DEM step (1e-5 s): the step's convergence"),
     "lubrication-rough": (["-lubrication", "1", "-roughness", "0.0322"],

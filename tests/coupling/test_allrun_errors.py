@@ -36,7 +36,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] "
-         "[-lubstep implicit|explicit] [-selfinduced none|stokeslet] [-only bed]")
+         "[-lubstep implicit|explicit] [-bedlevel PHI] [-selfinduced none|stokeslet] "
+         "[-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
@@ -64,6 +65,8 @@ def option_error(option, value, expected, usage=True):
 FILTER = ("the filter's standard deviation in grain diameters, 0 or more and below 100 "
           "(default 0: off)")
 ROUGHNESS = "a gap over R_eff above 0 and below the film's cut-off 0.1 (default 1e-3)"
+BEDLEVEL = ("the solid fraction above 0 and below 1 whose crossing is the drag law's bed surface "
+            "(default 0.3)")
 BAD_OPTIONS = [
     ("-theta", "abc", "a Shields number of 0 or more (default 0.3; 0: no flow)"),
     ("-theta", "-1", "a Shields number of 0 or more (default 0.3; 0: no flow)"),
@@ -77,6 +80,8 @@ BAD_OPTIONS = [
     ("-lubstep", "backward", "implicit (the film through the implicit step, stable at any "
                              "roughness) or explicit (the roughness raised to the DEM step's "
                              "limit)"),
+    ("-bedlevel", "1", BEDLEVEL),
+    ("-bedlevel", "0", BEDLEVEL),
     ("-roughness", "0", ROUGHNESS),
     ("-roughness", "0.1", ROUGHNESS),
     ("-roughness", "fine", ROUGHNESS),

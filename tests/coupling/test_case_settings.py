@@ -196,6 +196,30 @@ def test_defaults_unchanged(tmp_path, no_mesh):
     assert float(dem["nu"]) == 1e-4
 
 
+def bed_level(case, env):
+    """solidFraction of voidFractionCrossingCoeffs, expanded by foamDictionary."""
+    expanded = subprocess.run(
+        ["foamDictionary", "-expand", "constant/couplingProperties", "-entry",
+         "voidFractionCrossingCoeffs"],
+        cwd=case / "CFD", env={**env, "FOAM_CASE": str(case / "CFD")}, capture_output=True,
+        text=True, check=True).stdout
+    return float(re.search(r"^\s*solidFraction\s+(\S+);", expanded, re.M).group(1))
+
+
+@pytest.mark.parametrize("args,want", [
+    ([], ("0", "0.001", "implicit", 0.3)),
+    (["-lubrication", "1", "-roughness", "0.004", "-lubstep", "explicit", "-bedlevel", "0.45"],
+     ("1", "0.004", "explicit", 0.45))])
+def test_film_and_bed_level_reach_the_runs(tmp_path, no_mesh, args, want):
+    """The film's settings reach the DEM script (demVariables lubrication, lub_rough, lub_step of
+    DEM/lubrication.include) and -bedlevel the coupling's bed surface (voidFractionCrossingCoeffs
+    solidFraction); without options the fix's defaults and the level of bed particles, 0.3."""
+    case = copy(tmp_path)
+    out, run, dem = written(case, *args, env=no_mesh)
+    assert (dem["lubrication"], dem["lub_rough"], dem["lub_step"]) == want[:3]
+    assert bed_level(case, no_mesh) == want[3]
+
+
 @pytest.mark.parametrize("model,expected", [("A2", 25), ("A1", 25), ("ewy", 3), ("standard", None),
                                             ("difelice", None)])
 def test_coupling_interval_by_hand(model, expected):
