@@ -17,7 +17,8 @@ Two parts, printed as Markdown tables:
    within each round and the median over the rounds is reported.
 3. --lubrication (instead of 1 and 2): the DEM step of the bedload case's bed
    (cases/bedload/DEM, bed/small.data, DEM-only: the analytic channel flow at Theta 0.3,
-   dt 2e-5 s) with and without fix nearbed/lubrication (DEM/lubrication.include), timed as
+   dt 2e-5 s) with fix nearbed/lubrication (DEM/lubrication.include: step implicit at the
+   roughness 1e-3, step explicit at the time step's stable roughness) and without it, timed as
    in 2: interleaved rounds, the ratio of Loop time and of loop CPU time within each round,
    their medians.
 
@@ -451,18 +452,27 @@ BEDLOAD_DEM = environment.REPO / "cases" / "bedload" / "DEM"
 BEDLOAD_VARS = ["-var", "coupled", "0", "-var", "tflow", "0", "-var", "dtdem", "2e-5"]
 
 
+STEPS_OF_THE_FILM = ("implicit", "explicit")
+
+
 def lubrication_inputs(steps):
     """{name: input}: the case's DEM-only set-up (in.bedload runs 0 steps), then `steps` steps
-    with and without DEM/lubrication.include, and the set-up alone (its CPU time is taken off)."""
+    with DEM/lubrication.include (its implicit step at the roughness 1e-3, and its explicit step
+    at the roughness the time step keeps stable) and without, and the set-up alone (its CPU time
+    is taken off)."""
     setup = "include in.bedload\n"
     timed = "thermo_style custom step atoms ke\nthermo %d\nrun %d\n" % (steps, steps)
-    return {"with": setup + "include lubrication.include\n" + timed,
-            "without": setup + timed,
-            "setup": setup + "include lubrication.include\n"}
+    film = {step: f"variable lub_step index {step}\ninclude lubrication.include\n"
+            for step in STEPS_OF_THE_FILM}
+    inputs = {step: setup + film[step] + timed for step in STEPS_OF_THE_FILM}
+    inputs["without"] = setup + timed
+    inputs["setup"] = setup + film["implicit"]
+    return inputs
 
 
 def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
-    """Print the DEM step of the bedload case with and without the fix, and their ratio."""
+    """Print the DEM step of the bedload case with the fix (either step) and without, and their
+    ratios."""
     case = Path(workdir) / "bedload_DEM"
     shutil.copytree(BEDLOAD_DEM, case, dirs_exist_ok=True)
     inputs = lubrication_inputs(steps)
@@ -483,26 +493,33 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
         cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
         return text, cpu
 
+    names = STEPS_OF_THE_FILM + ("without",)
+    settings = {}
     setup_text, cpu_setup = run("setup")
-    settings = re.search(r"^lubrication: .*$", setup_text, re.M)
-    rows = {"with": [], "without": []}
-    say(f"bedload DEM: {repeats} rounds of (with, without) fix nearbed/lubrication, "
-        f"{steps} steps each, {nprocs} rank(s)")
+    rows = {name: [] for name in names}
+    say(f"bedload DEM: {repeats} rounds of fix nearbed/lubrication (step implicit, step "
+        f"explicit) and without it, {steps} steps each, {nprocs} rank(s)")
     for k in range(repeats):
-        for name in ("with", "without"):
+        for name in names:
             text, cpu = run(name)
+            if name in STEPS_OF_THE_FILM:
+                found = re.search(r"^lubrication: .*$", text, re.M)
+                settings[name] = found.group(0) if found else ""
             last = parse_runs(text)[-1]
             rows[name].append({"loop": last["loop"], "cpu": cpu - cpu_setup,
                                "builds": last["builds"], "pair": last["sections"].get("Pair"),
                                "atoms": last["atoms"]})
-            say(f"  round {k + 1} {name:7s}: Loop time {last['loop']:.3f} s "
+            say(f"  round {k + 1} {name:8s}: Loop time {last['loop']:.3f} s "
                 f"({1e6 * last['loop'] / steps:.1f} us/step), loop CPU {cpu - cpu_setup:.3f} s, "
                 f"{last['builds']} neighbour builds")
-    loop = statistics.median(w["loop"] / o["loop"] for w, o in zip(rows["with"], rows["without"]))
-    cpu = statistics.median(w["cpu"] / o["cpu"] for w, o in zip(rows["with"], rows["without"]))
-    say(settings.group(0) if settings else "")
-    say(f"DEM step with / without fix nearbed/lubrication ({rows['with'][0]['atoms']} grains, "
-        f"median of {repeats} rounds): Loop time {loop:.3f}, loop CPU {cpu:.3f}")
+    for step in STEPS_OF_THE_FILM:
+        pairs = list(zip(rows[step], rows["without"]))
+        loop = statistics.median(w["loop"] / o["loop"] for w, o in pairs)
+        cpu = statistics.median(w["cpu"] / o["cpu"] for w, o in pairs)
+        say(settings[step])
+        say(f"DEM step with fix nearbed/lubrication step {step} / without "
+            f"({rows[step][0]['atoms']} grains, median of {repeats} rounds): Loop time "
+            f"{loop:.3f}, loop CPU {cpu:.3f}")
     return 0
 
 
