@@ -597,6 +597,9 @@ def analyse_coupled(case, dump, steady_from=None):
     # surface, docs/transport.md)
     drag_fluid = p["rho_f"] * f * float(np.sum(fl.eps) * fl.dz) - float(tau[0]) + float(tau[-1])
 
+    # where the clear fluid's parabola vanishes: the level a smooth wall's flow would have
+    z_origin = profiles.flow_origin(fl.centres, fl.u, fl.eps, z_top, lid)
+
     s = p["rho_p"] / p["rho_f"]
     theta = transport.shields_number(tau_bal, p["rho_p"], p["rho_f"], g_n, p["D"])
     ga = transport.galileo_number(s, g_n, p["D"], p["nu"])
@@ -612,6 +615,10 @@ def analyse_coupled(case, dump, steady_from=None):
         "Re_bulk": transport.bulk_reynolds(q_f, p["nu"]), "q_fluid": q_f,
         "Fr": transport.froude_number(q_f, h_f, g_n),
         "z_bed_m": z_bed, "h_fluid_m": h_f, "h_mobile_m": h_m, "h_mobile_D": h_m / p["D"],
+        "z_flow_origin_m": z_origin,
+        "flow_origin_below_bed_D": None if z_origin is None else (z_bed - z_origin) / p["D"],
+        "phi_at_flow_origin": (None if z_origin is None
+                               else float(np.interp(z_origin, zc, phi))),
         "frozen_top_m": rec.frozen_top,
         "bed_thickness_D": (z_bed - z_min) / p["D"],
         "grain_volume_above_m": v_above,

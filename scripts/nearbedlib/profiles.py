@@ -26,12 +26,20 @@ mean profile is, on the face between layers k and k+1 (the solver's own discreti
 on the floor (no-slip wall) rho_f nu eps_1 u_1 / (dz/2), on the top 0 (free slip) or
 -rho_f nu eps_N u_N / (dz/2) (no-slip lid); tau at the bed surface is interpolated linearly
 between the faces.
+
+Flow's origin: where the clear fluid's profile extrapolates to zero velocity. Above the bed the
+laminar flow of a uniform drive is a parabola in z (Poiseuille: a no-slip lid or a free-slip
+top alike); over a porous bed it vanishes at a level z_0 inside the bed (the slip of the flow
+over it), below the bed surface. z_0 is where the least-squares parabola through the layers of
+clear fluid (eps >= 0.99, at least 3 of them) that meets the top's condition (no slip under a
+lid, no shear under a free-slip top) vanishes.
 """
 import math
 
 import numpy as np
 
 BED_SOLID_FRACTION = 0.3    # threshold of the bed surface (the fix's `bed particles` default)
+CLEAR_FLUID_VOID_FRACTION = 0.99   # the layers whose profile the flow's origin is fitted to
 MOBILE_FRACTION = 0.01      # mobile layer: u_p >= 1 % of u_p at the bed surface
 
 
@@ -97,6 +105,36 @@ def bed_surface(zc, phi, threshold=BED_SOLID_FRACTION):
     k = k[-1]
     w = (phi[k] - threshold) / (phi[k] - phi[k + 1])
     return float(zc[k] + w * (zc[k + 1] - zc[k]))
+
+
+def flow_origin(centres, u, eps, z_top, lid, clear=CLEAR_FLUID_VOID_FRACTION):
+    """z_0: where the least-squares Poiseuille profile through the layers with eps >= clear
+    vanishes, with the top's own condition at z_top: u = a (z - z_0)(z_top - z) under a no-slip
+    lid, u = a ((z_top - z_0)^2 - (z_top - z)^2) under a free-slip top (both linear in two
+    coefficients). None with fewer than 3 such layers or a profile that is not a flow in +x
+    curving as a drive makes it (a > 0)."""
+    z, u, eps = (np.asarray(a, dtype=float) for a in (centres, u, eps))
+    clear_layers = eps >= clear
+    if np.count_nonzero(clear_layers) < 3:
+        return None
+    zc, uc = z[clear_layers], u[clear_layers]
+    depth = z_top - zc
+    if lid:
+        # u = a z (z_top - z) - (a z_0)(z_top - z)
+        basis = np.column_stack([zc * depth, -depth])
+    else:
+        # u = a (z_top - z_0)^2 - a (z_top - z)^2
+        basis = np.column_stack([np.ones_like(zc), -depth * depth])
+    (c_first, c_second), *_ = np.linalg.lstsq(basis, uc, rcond=None)
+    if lid:
+        a, b = c_first, c_second
+        if not a > 1e-12 * float(np.max(np.abs(uc))) / float(np.max(depth)) ** 2:
+            return None
+        return float(b / a)
+    a, top_speed = c_second, c_first
+    if not (a > 0 and top_speed > 0):
+        return None
+    return float(z_top - math.sqrt(top_speed / a))
 
 
 def mobile_layer(zc, u, z_bed, z_min, fraction=MOBILE_FRACTION):

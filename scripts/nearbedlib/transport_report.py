@@ -167,6 +167,10 @@ def _report_coupled(args, res):
     print(f"  bed surface      z_b   = {sm['z_bed_m'] * 1e3:.4f} mm (solid fraction "
           f"{profiles.BED_SOLID_FRACTION}), {sm['bed_thickness_D']:.2f} D above the frozen grains")
     print(f"  mobile layer     h_m   = {sm['h_mobile_m'] * 1e3:.4f} mm = {sm['h_mobile_D']:.2f} D")
+    if sm.get("z_flow_origin_m") is not None:
+        print(f"  flow's origin    z_0   = {sm['z_flow_origin_m'] * 1e3:.4f} mm, "
+              f"{sm['flow_origin_below_bed_D']:.2f} D below z_b at solid fraction "
+              f"{sm['phi_at_flow_origin']:.2f} (the clear fluid's parabola at u = 0)")
     print(f"  fluid depth      h_f   = {sm['h_fluid_m'] * 1e3:.4f} mm = "
           f"{sm['h_fluid_m'] / d:.2f} D")
     print(f"  bed shear stress tau_b = {sm['tau_b_balance_Pa']:.4e} Pa (force balance), "

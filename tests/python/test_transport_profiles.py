@@ -125,3 +125,28 @@ def test_fluid_shear_stress_by_hand():
     _, tau = profiles.fluid_shear_stress([0.25, 0.75, 1.25], 0.5, [1.0, 3.0, 4.0],
                                          [0.5, 1.0, 1.0], 1000.0, 2e-3, lid=True)
     assert tau[-1] == pytest.approx(-32.0)
+
+
+@pytest.mark.parametrize("lid", [True, False])
+def test_flow_origin_of_a_poiseuille_profile(lid):
+    """A laminar clear-fluid profile that vanishes at z_0 = 0.4 below a bed surface at 1.0:
+    u = (z - z_0)(z_top - z) under a no-slip lid at z_top = 11, u = (z - z_0)(2 z_s - z_0 - z)
+    under a free-slip top at z_s = 11; the layers in and below the bed (eps < 0.99) carry a
+    porous flow that the fit must leave out. The root is found to round-off, and the other
+    top's fit does not find it (the top's condition matters)."""
+    z = np.arange(0.25, 11, 0.5)
+    z0, top = 0.4, 11.0
+    u = (z - z0) * (top - z) if lid else (z - z0) * (2 * top - z0 - z)
+    eps = np.where(z > 1.5, 1.0, 0.45)
+    u = np.where(eps < 0.99, 1e-3 * u.max(), u)     # seepage in the bed
+    assert profiles.flow_origin(z, u, eps, top, lid) == pytest.approx(z0, abs=1e-10)
+    other = profiles.flow_origin(z, u, eps, top, not lid)
+    assert other is None or abs(other - z0) > 0.1
+
+
+def test_flow_origin_needs_three_clear_layers_and_a_driven_profile():
+    z = np.array([0.5, 1.5, 2.5, 3.5])
+    for lid in (True, False):
+        assert profiles.flow_origin(z, [0, 1, 2, 3], [0.5, 0.5, 1, 1], 4.0, lid) is None
+        assert profiles.flow_origin(z, [0, 0, 0, 0], [1, 1, 1, 1], 4.0, lid) is None
+        assert profiles.flow_origin(z, [-1, -2, -2, -1], [1, 1, 1, 1], 4.0, lid) is None
