@@ -46,7 +46,7 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   global_freq = 1;
   extvector = 1;
   comm_reverse = 3;  // the force on a ghost atom (its load: 1)
-  comm_forward = 1;  // the load of a ghost atom's owner
+  comm_forward = 4;  // the load and the acceleration of a ghost atom's owner
   // the fix rebuilds the neighbour list itself when an atom moved far enough (post_integrate)
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -125,7 +125,9 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
 
 int FixNearbedLubrication::setmask()
 {
-  return POST_FORCE | POST_INTEGRATE | PRE_NEIGHBOR;
+  // the films act after every other force of the step (pair styles and the fixes' post_force):
+  // the implicit step takes all of them into the velocity it acts on
+  return PRE_FINAL_INTEGRATE | POST_INTEGRATE | PRE_NEIGHBOR;
 }
 
 void FixNearbedLubrication::init()
@@ -258,12 +260,17 @@ void FixNearbedLubrication::post_integrate()
 
 /* ---------------------------------------------------------------------- */
 
-void FixNearbedLubrication::setup(int vflag)
+void FixNearbedLubrication::setup(int)
 {
-  post_force(vflag);
+  apply();
 }
 
-void FixNearbedLubrication::post_force(int)
+void FixNearbedLubrication::pre_final_integrate()
+{
+  apply();
+}
+
+void FixNearbedLubrication::apply()
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = 0.0;
   sums_step_ = -1;
@@ -321,12 +328,13 @@ void FixNearbedLubrication::find_wall_films()
 
 //- D = (dt/m) sum of c of every atom's films, on its owner and then on its ghosts: each rank
 //  adds a film to the atoms it applies it to (with newton on the ghost's share goes back to
-//  its owner), so that every owner holds all of its atom's films.
+//  its owner), so that every owner holds all of its atom's films; with it the owner's f/m of
+//  the forces so far (with newton off a ghost's own f is only this rank's part of it).
 void FixNearbedLubrication::compute_loads()
 {
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool newton = force->newton_pair;
-  load_.assign(nlocal + atom->nghost, 0.0);
+  load_.assign(nall, 0.0);
   for (const PairFilm &p : pair_films_) {
     load_[p.i] += p.c;
     if (p.j < nlocal || newton) load_[p.j] += p.c;
@@ -338,8 +346,17 @@ void FixNearbedLubrication::compute_loads()
     reverse_load_ = false;
   }
   const double dt = update->dt;
-  for (int i = 0; i < nlocal; ++i)
-    load_[i] = (atom->mask[i] & moved_) ? load_[i] * dt / atom->rmass[i] : 0.0;
+  double **f = atom->f;
+  accel_.assign(3 * nall, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(atom->mask[i] & moved_)) {
+      load_[i] = 0.0;
+      continue;
+    }
+    const double inverse_mass = 1.0 / atom->rmass[i];
+    load_[i] *= dt * inverse_mass;
+    for (int d = 0; d < 3; ++d) accel_[3*i+d] = f[i][d] * inverse_mass;
+  }
   comm->forward_comm_fix(this);
 }
 
@@ -352,11 +369,19 @@ void FixNearbedLubrication::apply_films()
   const bool newton = force->newton_pair;
   if (newton) ghost_force_.assign(3 * (nlocal + atom->nghost), 0.0);
 
+  const double dt = update->dt;
   for (const PairFilm &p : pair_films_) {
     const int i = p.i, j = p.j;
-    const double c = implicit_ ? film::implicit_damping(p.c, load_[i], load_[j]) : p.c;
-    const double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
-                       + (v[i][2] - v[j][2]) * p.n[2];
+    double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
+                 + (v[i][2] - v[j][2]) * p.n[2];
+    double c = p.c;
+    if (implicit_) {
+      const double *a_i = &accel_[3*i], *a_j = &accel_[3*j];
+      const double a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1]
+                         + (a_i[2] - a_j[2]) * p.n[2];
+      v_n = film::film_velocity(v_n, dt, a_n);
+      c = film::implicit_damping(p.c, load_[i], load_[j]);
+    }
     const double fn = film::normal_force(c, v_n);
     for (int d = 0; d < 3; ++d) f[i][d] += fn * p.n[d];
     if (j < nlocal) {
@@ -369,8 +394,12 @@ void FixNearbedLubrication::apply_films()
     local_[POWER] += share * film::dissipated_power(c, v_n);
   }
   for (const WallFilm &w : wall_films_) {
-    const double c = implicit_ ? film::implicit_damping(w.c, load_[w.i], 0.0) : w.c;
-    const double v_n = w.side * v[w.i][2];
+    double v_n = w.side * v[w.i][2];
+    double c = w.c;
+    if (implicit_) {
+      v_n = film::film_velocity(v_n, dt, w.side * accel_[3*w.i+2]);
+      c = film::implicit_damping(w.c, load_[w.i], 0.0);
+    }
     const double fn = film::normal_force(c, v_n);
     f[w.i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
@@ -411,13 +440,23 @@ void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 
 int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
 {
-  for (int k = 0; k < n; ++k) buf[k] = load_[list[k]];
-  return 1;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list[k];
+    buf[m++] = load_[i];
+    for (int d = 0; d < 3; ++d) buf[m++] = accel_[3*i+d];
+  }
+  return 4;
 }
 
 void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; ++k) load_[first + k] = buf[k];
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k;
+    load_[i] = buf[m++];
+    for (int d = 0; d < 3; ++d) accel_[3*i+d] = buf[m++];
+  }
 }
 
 //- The sums of the last step over all ranks, reduced once per step when an output asks.
@@ -432,6 +471,7 @@ double FixNearbedLubrication::compute_vector(int n)
 
 double FixNearbedLubrication::memory_usage()
 {
-  return sizeof(double) * (x_built_.capacity() + ghost_force_.capacity() + load_.capacity())
+  return sizeof(double) * (x_built_.capacity() + ghost_force_.capacity() + load_.capacity()
+                            + accel_.capacity())
          + sizeof(PairFilm) * pair_films_.capacity() + sizeof(WallFilm) * wall_films_.capacity();
 }

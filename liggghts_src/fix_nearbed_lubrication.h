@@ -44,7 +44,7 @@ class FixNearbedLubrication : public Fix {
   void setup(int);
   void pre_neighbor();
   void post_integrate();
-  void post_force(int);
+  void pre_final_integrate();
   double compute_vector(int);
   int pack_reverse_comm(int, int, double *);
   void unpack_reverse_comm(int, int *, double *);
@@ -78,6 +78,9 @@ class FixNearbedLubrication : public Fix {
   std::vector<PairFilm> pair_films_;
   std::vector<WallFilm> wall_films_;
   std::vector<double> load_;
+  // the acceleration f/m of the step's other forces (0 for the atoms no integrator moves),
+  // local and ghost atoms: the implicit film acts on v + dt f/m
+  std::vector<double> accel_;
   int moved_;            // group bits of the integrated atoms (set at init)
   bool reverse_load_;    // the reverse communication carries the load (else the forces)
 
@@ -92,6 +95,7 @@ class FixNearbedLubrication : public Fix {
   void check_time_step();
   int moved_bit() const;
   void store_positions();
+  void apply();
   void find_pair_films();
   void find_wall_films();
   void compute_loads();

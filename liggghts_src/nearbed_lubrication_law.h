@@ -92,10 +92,18 @@ inline double step_ratio(double mu, const Settings &s, double dt, double radius_
 //  2 max_i (dt/m_i) sum_j c_step,ij / dt (|dv . n|^2 <= 2 (|v_i|^2 + |v_j|^2)), and
 //  (dt/m_i) sum_j c_step,ij <= D_i / (1 + D_i) < 1: the step stays stable (each mode's factor
 //  above -1) at any roughness and time step. Films that the step resolves (D << 1) keep c.
+//  The force -c_step v_film acts on the normal relative velocity that the step would give the
+//  pair without the film, v_film = v_n + dt a_n (a_n = (f_i/m_i - f_j/m_j) . n of the other
+//  forces): then a lone film under a force F is backward Euler of m* dv/dt = F - c v, whose
+//  steady creep v = F/c it keeps at any c dt/m* (with v_n alone it would creep (1 + D_i + D_j)
+//  times too fast: a grain pressed onto another would reach contact that much sooner).
 inline double implicit_damping(double c, double load_i, double load_j)
 {
   return c / (1.0 + load_i + load_j);
 }
+
+//- The normal relative velocity the implicit film acts on: v_n + dt a_n.
+inline double film_velocity(double v_n, double dt, double a_n) { return v_n + dt * a_n; }
 
 //- The smallest roughness (over R_eff) whose step ratio is `ratio` at this dt and R/m.
 inline double roughness_for_ratio(double mu, double cutoff, double dt, double radius_over_mass,

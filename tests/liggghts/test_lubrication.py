@@ -15,7 +15,9 @@ Cox & Brenner (1967) with the cut-off term of Biegert et al. (2017)
 - the implicit step (the default): on integrated particles each film's force is
   c/(1 + D_i + D_j), D = (dt/m) sum of c over a particle's films, typed again here for a row
   of spheres with two films each across the processor boundary (1 and 2 ranks, newton off and
-  on); at 10 times the explicit step's limit the row's kinetic energy falls at every step.
+  on); at 10 times the explicit step's limit the row's kinetic energy falls at every step;
+- a sphere pressed onto the wall through the film at the roughness (c dt/m = 14.3) by a force
+  of a fix defined after the lubrication fix creeps at the exact F/c(h_r) from the first step.
 """
 import math
 import re
@@ -402,3 +404,33 @@ def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path):
     for (_, a), (_, b) in zip(runs[1], runs[2]):
         assert np.allclose(a["x"], b["x"], rtol=0, atol=1e-15)
         assert np.allclose(a["vx"], b["vx"], rtol=1e-9, atol=1e-12 * max(map(abs, ROW_VX)))
+
+
+def test_implicit_film_creeps_at_the_exact_speed(tmp_path):
+    """F = 1e-7 N towards the wall (fix addforce, defined after the film: the film acts after
+    every force of the step) on a sphere at half the roughness gap: c(h_r) = 6 pi mu R^2
+    (1/h_r - 1/h_cut), c dt/m = 14.256 at dt = 2e-5 s. The first step starts from the run's
+    setup, where the later fix's force is not yet there; from then on the speed approaches
+    F/c(h_r) by the factor 1/(1 + c dt/m) per step (backward Euler of m dv/dt = F - c v) and
+    creeps at it to round-off; it moves 4e-11 m in 20 steps, the gap stays open."""
+    force = 1e-7
+    lines = [box_header(),
+             f"create_atoms 1 single 0.01 0.01 {R * (1 + 0.5 * ROUGHNESS)!r} units box",
+             f"set group all diameter {2 * R} density {DENSITY}",
+             f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0",
+             f"fix push all addforce 0 0 {-force!r}",
+             "fix integr all nve/sphere", "timestep 2e-5",
+             lc.dump_line(1, "dump.f", COLS), "run 20"]
+    lc.run("\n".join(lines) + "\n", tmp_path)
+    frames = lc.read_dump(tmp_path / "dump.f")
+    c_r = film_damping(R, 0.5 * ROUGHNESS * R)
+    m = DENSITY * 4 / 3 * math.pi * R ** 3
+    load = c_r * 2e-5 / m
+    assert load == pytest.approx(14.256, rel=1e-4)
+    speeds = np.array([-f[1]["vz"][0] for f in frames[1:]])
+    creep = force / c_r
+    excess = speeds - creep
+    assert excess[1] / excess[0] == pytest.approx(1 / (1 + load), rel=1e-3)
+    assert excess[2] / excess[1] == pytest.approx(1 / (1 + load), rel=1e-2)
+    assert np.allclose(speeds[12:], creep, rtol=1e-12, atol=0)   # 15^-12 of the start
+    assert frames[-1][1]["z"][0] - R > 0

@@ -205,3 +205,22 @@ TEST(LubricationLaw, ImplicitStepOfManyFilmsIsStable)
   step_energy(true, 200);
   EXPECT_GT(step_energy(false, 3), 100.0);
 }
+
+// A lone film under a steady force F (a grain pressed onto the wall through the film at the
+// roughness, c dt/m = 14.3 as for 1 mm glass in mu = 0.1 Pa s at dt = 2e-5 s): the implicit
+// film acting on v + dt F/m creeps at F/c, the exact steady speed, from the first step on;
+// acting on v alone it would creep (1 + c dt/m) times faster.
+TEST(LubricationLaw, ImplicitFilmKeepsTheSteadyCreep)
+{
+  const double m = 1.309e-6, dt = 2e-5, c = 14.3 * m / dt, force = -1e-7;
+  const double load = c * dt / m;
+  const double c_step = film::implicit_damping(c, load, 0.0);
+  double v_film = 0.0, v_plain = 0.0;
+  for (int step = 0; step < 50; ++step) {
+    const double f_film = -c_step * film::film_velocity(v_film, dt, force / m);
+    v_film += (force + f_film) * dt / m;
+    v_plain += (force - c_step * v_plain) * dt / m;
+  }
+  EXPECT_LT(rel_err(v_film, force / c), 1e-12);
+  EXPECT_LT(rel_err(v_plain, (1.0 + load) * force / c), 1e-9);
+}
