@@ -35,7 +35,7 @@ using nearbed::keywords::require_or_stop;
 
 FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
-  mu_(0.0), wall_(false), wall_z_(0.0), implicit_(true), list_(NULL), trigger_(0.0),
+  mu_(0.0), wall_(false), wall_z_(0.0), step_(IMPLICIT), list_(NULL), trigger_(0.0),
   sums_step_(-1), moved_(0), reverse_load_(false)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = sums_[k] = 0.0;
@@ -95,14 +95,17 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       wall_ = true;
       iarg += 3;
     } else if (strcmp(key, "step") == 0) {
-      require_or_stop(error, this, iarg, 1, narg, key, "implicit or explicit");
-      if (strcmp(arg[iarg+1], "implicit") == 0) {
-        implicit_ = true;
-      } else if (strcmp(arg[iarg+1], "explicit") == 0) {
-        implicit_ = false;
+      require_or_stop(error, this, iarg, 1, narg, key, "implicit, explicit or exponential");
+      const std::string value = arg[iarg+1];
+      if (value == "implicit") {
+        step_ = IMPLICIT;
+      } else if (value == "explicit") {
+        step_ = EXPLICIT;
+      } else if (value == "exponential") {
+        step_ = EXPONENTIAL;
       } else {
-        std::string msg = "keyword 'step': unknown step '" + std::string(arg[iarg+1])
-                          + "'; expected implicit or explicit";
+        std::string msg = "keyword 'step': unknown step '" + value
+                          + "'; expected implicit, explicit or exponential";
         error->fix_error(FLERR, this, msg.c_str());
       }
       iarg += 2;
@@ -150,7 +153,7 @@ void FixNearbedLubrication::init()
 
   check_neighbor_list();
   moved_ = moved_bit();
-  if (!implicit_) check_time_step();
+  if (step_ == EXPLICIT) check_time_step();
 }
 
 void FixNearbedLubrication::init_list(int, NeighList *ptr)
@@ -278,7 +281,7 @@ void FixNearbedLubrication::apply()
   wall_films_.clear();
   find_pair_films();
   if (wall_) find_wall_films();
-  if (implicit_) compute_loads();
+  if (step_ != EXPLICIT) compute_loads();
   apply_films();
 }
 
@@ -360,8 +363,27 @@ void FixNearbedLubrication::compute_loads()
   comm->forward_comm_fix(this);
 }
 
-//- The forces of the films (through the implicit step unless explicit), the counts and the
-//  power the applied forces dissipate.
+//- The normal force of one film with damping c on the pair's normal relative velocity v_n
+//  (a_n that of the step's other forces, load_i/j the particles' loads), by the fix's step.
+double FixNearbedLubrication::film_force(double c, double v_n, double a_n, double load_i,
+                                         double load_j, double dt) const
+{
+  switch (step_) {
+  case EXPLICIT:
+    return film::normal_force(c, v_n);
+  case IMPLICIT:
+    return film::normal_force(film::implicit_damping(c, load_i, load_j),
+                              film::film_velocity(v_n, dt, a_n));
+  case EXPONENTIAL: {
+    const film::ExponentialFactors e = film::exponential_factors(load_i + load_j);
+    return -c * (e.phi * v_n + e.psi * dt * a_n);
+  }
+  }
+  return 0.0;
+}
+
+//- The forces of the films by the fix's step, the counts and the power of the film forces on
+//  the pairs' normal relative velocities.
 void FixNearbedLubrication::apply_films()
 {
   double **v = atom->v, **f = atom->f;
@@ -372,17 +394,14 @@ void FixNearbedLubrication::apply_films()
   const double dt = update->dt;
   for (const PairFilm &p : pair_films_) {
     const int i = p.i, j = p.j;
-    double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
-                 + (v[i][2] - v[j][2]) * p.n[2];
-    double c = p.c;
-    if (implicit_) {
+    const double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
+                       + (v[i][2] - v[j][2]) * p.n[2];
+    double a_n = 0.0;
+    if (step_ != EXPLICIT) {
       const double *a_i = &accel_[3*i], *a_j = &accel_[3*j];
-      const double a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1]
-                         + (a_i[2] - a_j[2]) * p.n[2];
-      v_n = film::film_velocity(v_n, dt, a_n);
-      c = film::implicit_damping(p.c, load_[i], load_[j]);
+      a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1] + (a_i[2] - a_j[2]) * p.n[2];
     }
-    const double fn = film::normal_force(c, v_n);
+    const double fn = film_force(p.c, v_n, a_n, load_of(i), load_of(j), dt);
     for (int d = 0; d < 3; ++d) f[i][d] += fn * p.n[d];
     if (j < nlocal) {
       for (int d = 0; d < 3; ++d) f[j][d] -= fn * p.n[d];
@@ -391,19 +410,15 @@ void FixNearbedLubrication::apply_films()
     }
     const double share = (j < nlocal || newton) ? 1.0 : 0.5;
     local_[PAIR_FILMS] += share;
-    local_[POWER] += share * film::dissipated_power(c, v_n);
+    local_[POWER] -= share * fn * v_n;
   }
   for (const WallFilm &w : wall_films_) {
-    double v_n = w.side * v[w.i][2];
-    double c = w.c;
-    if (implicit_) {
-      v_n = film::film_velocity(v_n, dt, w.side * accel_[3*w.i+2]);
-      c = film::implicit_damping(w.c, load_[w.i], 0.0);
-    }
-    const double fn = film::normal_force(c, v_n);
+    const double v_n = w.side * v[w.i][2];
+    const double a_n = step_ != EXPLICIT ? w.side * accel_[3*w.i+2] : 0.0;
+    const double fn = film_force(w.c, v_n, a_n, load_of(w.i), 0.0, dt);
     f[w.i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
-    local_[POWER] += film::dissipated_power(c, v_n);
+    local_[POWER] -= fn * v_n;
   }
 
   if (newton) {

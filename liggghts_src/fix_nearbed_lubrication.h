@@ -58,7 +58,8 @@ class FixNearbedLubrication : public Fix {
   nearbed::lubrication::Settings film_;
   bool wall_;
   double wall_z_;
-  bool implicit_;  // step implicit (the default) or explicit
+  enum Step { IMPLICIT, EXPLICIT, EXPONENTIAL };
+  Step step_;      // step implicit (the default), explicit or exponential
   std::set<std::string> given_;
 
   // the neighbour list, kept complete up to the cut-off: positions of the local atoms at its
@@ -100,6 +101,9 @@ class FixNearbedLubrication : public Fix {
   void find_wall_films();
   void compute_loads();
   void apply_films();
+  double film_force(double c, double v_n, double a_n, double load_i, double load_j,
+                    double dt) const;
+  double load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[i]; }
 };
 
 }

@@ -102,6 +102,24 @@ inline double implicit_damping(double c, double load_i, double load_j)
   return c / (1.0 + load_i + load_j);
 }
 
+//- The exponential step: the exact step of a lone film under a steady other force,
+//  m* dv/dt = m* a_n - c v  ->  v(dt) = v_n e^-x + (m* a_n / c)(1 - e^-x),  x = c dt/m*,
+//  is the force  -c (phi(x) v_n + psi(x) dt a_n),  phi = (1 - e^-x)/x,  psi = (x - 1 + e^-x)/x^2;
+//  with many films x = D_i + D_j (the loads above, exact for a lone film). Its part on v_n is
+//  bounded as the implicit one's: (dt/m_i) sum_j c phi(D_i + D_j) <= 1 - e^-D_i < 1 (phi falls
+//  with x), stable at any c dt/m*; it decays a resolved film as e^-x where backward Euler gives
+//  1/(1 + x) (0.37 against 0.5 at x = 1), and keeps the steady creep a_n m*/c.
+struct ExponentialFactors { double phi, psi; };
+
+inline ExponentialFactors exponential_factors(double x)
+{
+  if (x < 1e-4) {  // the series: x - 1 + e^-x cancels to x^2/2 - x^3/6
+    return {1.0 - x / 2.0 + x * x / 6.0, 0.5 - x / 6.0 + x * x / 24.0};
+  }
+  const double em1 = std::expm1(-x);  // e^-x - 1
+  return {-em1 / x, (x + em1) / (x * x)};
+}
+
 //- The normal relative velocity the implicit film acts on: v_n + dt a_n.
 inline double film_velocity(double v_n, double dt, double a_n) { return v_n + dt * a_n; }
 

@@ -47,6 +47,9 @@ VARIANTS = {
                            "extrapolates to zero (0.6 D below the 0.3 level)"),
     "lubrication-dt": (["-lubrication", "1", "-dt", "1e-5"],
                        "the squeeze film at half the DEM step (1e-5 s): the step's convergence"),
+    "lubrication-exponential": (["-lubrication", "1", "-lubstep", "exponential"],
+                                "the squeeze film through the exponential step (the exact step "
+                                "of a lone film) at the roughness 1e-3 R_eff"),
     "lubrication-rough": (["-lubrication", "1", "-roughness", "0.0322"],
                           "the squeeze film (implicit step) at the roughness the explicit step "
                           "needs at 2e-5 s, 0.0322 R_eff"),

@@ -36,7 +36,7 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] "
-         "[-lubstep implicit|explicit] [-bedlevel PHI] [-selfinduced none|stokeslet] "
+         "[-lubstep implicit|explicit|exponential] [-bedlevel PHI] [-selfinduced none|stokeslet] "
          "[-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
@@ -78,8 +78,9 @@ BAD_OPTIONS = [
     ("-lubrication", "on", "0 (off) or 1 (the squeeze film of fix nearbed/lubrication, with "
                            "the dry restitution of glass)"),
     ("-lubstep", "backward", "implicit (the film through the implicit step, stable at any "
-                             "roughness) or explicit (the roughness raised to the DEM step's "
-                             "limit)"),
+                             "roughness), explicit (the roughness raised to the DEM step's "
+                             "limit) or exponential (the exact step of a lone film, stable at "
+                             "any roughness)"),
     ("-bedlevel", "1", BEDLEVEL),
     ("-bedlevel", "0", BEDLEVEL),
     ("-roughness", "0", ROUGHNESS),

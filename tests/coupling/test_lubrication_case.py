@@ -14,6 +14,7 @@ from nearbedlib import bedload_runs
 
 @pytest.mark.parametrize("options,step", [([], "implicit"),
                                           (["-lubstep", "explicit"], "explicit"),
+                                          (["-lubstep", "exponential"], "exponential"),
                                           (["-roughness", "0.004"], "implicit")])
 def test_lubrication_option_sets_up_the_film_and_dry_contacts(tmp_path, options, step):
     case = bedload_runs.fresh_copy(tmp_path / "bedload")

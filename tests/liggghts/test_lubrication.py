@@ -332,22 +332,24 @@ def row_positions():
     return x
 
 
-def row_script(steps, processors="* * *", newton="off", step=""):
+def row_script(steps, processors="* * *", newton="off", step="implicit"):
     lines = [box_header(processors, newton)]
     for x in row_positions():
         lines.append(f"create_atoms 1 single {x!r} 0.01 0.01 units box")
     lines.append(f"set group all diameter {2 * R!r} density {DENSITY}")
     for i, vx in enumerate(ROW_VX):
         lines.append(f"set atom {i + 1} vx {vx!r} vy {0.3 * vx!r}")
-    lines += [f"fix lub all nearbed/lubrication mu {MU} {step}", "fix integr all nve/sphere",
+    lines += [f"fix lub all nearbed/lubrication mu {MU} step {step}", "fix integr all nve/sphere",
               f"timestep {ROW_DT!r}", lc.dump_line(1, "dump.f", COLS + ["mass"]),
               f"run {steps}"]
     return "\n".join(lines) + "\n"
 
 
-def implicit_row_forces():
-    """fx at the start of the row: c_k/(1 + D_k + D_k+1) (v_k+1 - v_k) on sphere k, and the
-    opposite on k + 1, with D = (dt/m) sum of the films' c of each sphere."""
+def implicit_row_forces(step="implicit"):
+    """fx at the start of the row: c_k/(1 + D_k + D_k+1) (v_k+1 - v_k) on sphere k (implicit;
+    c_k (1 - e^-x)/x with x = D_k + D_k+1 for the exponential step), and the opposite on k + 1,
+    with D = (dt/m) sum of the films' c of each sphere (no other force: the spheres' gaps are
+    open)."""
     m = DENSITY * 4 / 3 * math.pi * R ** 3
     c = [film_damping(R / 2, eps * R / 2) for eps in ROW_GAPS]
     load = [0.0] * len(ROW_VX)
@@ -356,17 +358,22 @@ def implicit_row_forces():
         load[k + 1] += ck * ROW_DT / m
     fx = np.zeros(len(ROW_VX))
     for k, ck in enumerate(c):
-        f = ck / (1 + load[k] + load[k + 1]) * (ROW_VX[k + 1] - ROW_VX[k])
+        x = load[k] + load[k + 1]
+        factor = 1 / (1 + x) if step == "implicit" else -math.expm1(-x) / x
+        f = ck * factor * (ROW_VX[k + 1] - ROW_VX[k])
         fx[k] += f
         fx[k + 1] -= f
     return fx, max(ck * ROW_DT * 2 / m for ck in c)
 
 
-@pytest.mark.parametrize("nprocs,newton", [(1, "off"), (2, "off"), (2, "on")])
-def test_implicit_films_of_a_row(tmp_path, nprocs, newton):
-    lc.run(row_script(0, "2 1 1" if nprocs == 2 else "1 1 1", newton), tmp_path, nprocs=nprocs)
+@pytest.mark.parametrize("nprocs,newton,step", [(1, "off", "implicit"), (2, "off", "implicit"),
+                                                (2, "on", "implicit"), (2, "off", "exponential"),
+                                                (2, "on", "exponential")])
+def test_implicit_films_of_a_row(tmp_path, nprocs, newton, step):
+    lc.run(row_script(0, "2 1 1" if nprocs == 2 else "1 1 1", newton, step), tmp_path,
+           nprocs=nprocs)
     frame = lc.read_dump(tmp_path / "dump.f")[-1][1]
-    want, stiffest = implicit_row_forces()
+    want, stiffest = implicit_row_forces(step)
     assert stiffest > 10  # c dt/m* of the stiffest film: the explicit step would be refused
     assert np.allclose(frame["fx"], want, rtol=1e-9, atol=1e-12 * np.abs(want).max())
     # the films are along x only
@@ -375,14 +382,16 @@ def test_implicit_films_of_a_row(tmp_path, nprocs, newton):
     assert np.any(x < L / 2) and np.any(x > L / 2)
 
 
-def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path):
+@pytest.mark.parametrize("step", ["implicit", "exponential"])
+def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path, step):
     """40 steps of the row at c dt/m* up to 14 (explicit: unstable from 2): the kinetic energy
     falls at every step, no gap closes, and 2 ranks follow 1 rank to round-off."""
     runs = {}
     for nprocs in (1, 2):
         d = tmp_path / f"np{nprocs}"
         d.mkdir()
-        lc.run(row_script(40, "2 1 1" if nprocs == 2 else "1 1 1"), d, nprocs=nprocs)
+        lc.run(row_script(40, "2 1 1" if nprocs == 2 else "1 1 1", step=step), d,
+               nprocs=nprocs)
         runs[nprocs] = lc.read_dump(d / "dump.f")
     frames = runs[1]
 
@@ -396,7 +405,7 @@ def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path):
           energy[-1] / energy[0])
     assert np.all(np.diff(energy) < 0)
     # the stiff films stop their pairs within a step; the softest (gap 0.05 R_eff, c dt/m* =
-    # 0.14) takes tens of steps: a twentieth is left after 40
+    # 0.14) takes tens of steps: about a twentieth is left after 40
     assert energy[-1] < 0.1 * energy[0]
     for _, frame in frames:
         x = np.asarray(frame["x"])
@@ -406,18 +415,20 @@ def test_implicit_step_is_stable_beyond_the_explicit_limit(tmp_path):
         assert np.allclose(a["vx"], b["vx"], rtol=1e-9, atol=1e-12 * max(map(abs, ROW_VX)))
 
 
-def test_implicit_film_creeps_at_the_exact_speed(tmp_path):
+@pytest.mark.parametrize("step", ["implicit", "exponential"])
+def test_implicit_film_creeps_at_the_exact_speed(tmp_path, step):
     """F = 1e-7 N towards the wall (fix addforce, defined after the film: the film acts after
     every force of the step) on a sphere at half the roughness gap: c(h_r) = 6 pi mu R^2
     (1/h_r - 1/h_cut), c dt/m = 14.256 at dt = 2e-5 s. The first step starts from the run's
     setup, where the later fix's force is not yet there; from then on the speed approaches
-    F/c(h_r) by the factor 1/(1 + c dt/m) per step (backward Euler of m dv/dt = F - c v) and
-    creeps at it to round-off; it moves 4e-11 m in 20 steps, the gap stays open."""
+    F/c(h_r) by the factor 1/(1 + c dt/m) per step (implicit: backward Euler of m dv/dt = F -
+    c v; exponential: e^-(c dt/m), the exact step) and creeps at it to round-off; it moves
+    4e-11 m in 20 steps, the gap stays open."""
     force = 1e-7
     lines = [box_header(),
              f"create_atoms 1 single 0.01 0.01 {R * (1 + 0.5 * ROUGHNESS)!r} units box",
              f"set group all diameter {2 * R} density {DENSITY}",
-             f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0",
+             f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0 step {step}",
              f"fix push all addforce 0 0 {-force!r}",
              "fix integr all nve/sphere", "timestep 2e-5",
              lc.dump_line(1, "dump.f", COLS), "run 20"]
@@ -430,7 +441,12 @@ def test_implicit_film_creeps_at_the_exact_speed(tmp_path):
     speeds = np.array([-f[1]["vz"][0] for f in frames[1:]])
     creep = force / c_r
     excess = speeds - creep
-    assert excess[1] / excess[0] == pytest.approx(1 / (1 + load), rel=1e-3)
-    assert excess[2] / excess[1] == pytest.approx(1 / (1 + load), rel=1e-2)
-    assert np.allclose(speeds[12:], creep, rtol=1e-12, atol=0)   # 15^-12 of the start
+    if step == "implicit":
+        assert excess[1] / excess[0] == pytest.approx(1 / (1 + load), rel=1e-3)
+        assert excess[2] / excess[1] == pytest.approx(1 / (1 + load), rel=1e-2)
+        assert np.allclose(speeds[12:], creep, rtol=1e-12, atol=0)   # 15^-12 of the start
+    else:
+        # e^-14.256 = 6.4e-7 of the start's excess left after one step
+        assert abs(excess[1]) < 1e-5 * abs(excess[0])
+        assert np.allclose(speeds[3:], creep, rtol=1e-12, atol=0)
     assert frames[-1][1]["z"][0] - R > 0

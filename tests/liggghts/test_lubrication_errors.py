@@ -28,9 +28,10 @@ ARGUMENTS = [
     ("mu 0.1 wall zplane",
      "keyword 'wall zplane': missing value(s), expected the wall elevation Z0"),
     ("mu 0.1 wall zplane low", "keyword 'wall zplane': expected the wall elevation Z0, got 'low'"),
-    ("mu 0.1 step", "keyword 'step': missing value(s), expected implicit or explicit"),
-    ("mu 0.1 step backward", "keyword 'step': unknown step 'backward'; expected implicit or "
-                             "explicit"),
+    ("mu 0.1 step", "keyword 'step': missing value(s), expected implicit, explicit or "
+                    "exponential"),
+    ("mu 0.1 step backward", "keyword 'step': unknown step 'backward'; expected implicit, "
+                             "explicit or exponential"),
     ("mu 0.1 step implicit step explicit", "keyword 'step' given twice"),
     ("mu 0.1 colour red", "unknown keyword 'colour'"),
 ]

@@ -170,7 +170,9 @@ TEST(LubricationLaw, ImplicitStepOfManyFilmsIsStable)
   const double dt = 1.0;
   const double mass[n] = {1.0, 0.3, 2.0, 0.7, 1.0, 5.0};
   const double stiffness[n] = {1e3, 40.0, 1e3, 3.0, 250.0, 0.5};  // film k: k-1 and k (k = 0: wall)
-  auto step_energy = [&](bool implicit, int steps) {
+  // kind 0: implicit, 1: explicit, 2: exponential (no other forces: the velocity part)
+  auto step_energy = [&](int kind, int steps) {
+    const bool implicit = kind != 1;
     double v[n] = {0.3, -1.0, 0.8, 0.1, -0.6, 0.2};
     double c[n], load[n] = {0};
     for (int k = 0; k < n; ++k) {
@@ -186,7 +188,9 @@ TEST(LubricationLaw, ImplicitStepOfManyFilmsIsStable)
       double f[n] = {0};
       for (int k = 0; k < n; ++k) {
         const double load_other = k == 0 ? 0.0 : load[k-1];
-        const double ck = implicit ? film::implicit_damping(c[k], load[k], load_other) : c[k];
+        const double ck = kind == 0 ? film::implicit_damping(c[k], load[k], load_other)
+                          : kind == 2 ? c[k] * film::exponential_factors(load[k] + load_other).phi
+                                      : c[k];
         const double v_n = k == 0 ? v[0] : v[k] - v[k-1];  // wall below particle 0
         f[k] -= ck * v_n;
         if (k > 0) f[k-1] += ck * v_n;
@@ -202,8 +206,9 @@ TEST(LubricationLaw, ImplicitStepOfManyFilmsIsStable)
     }
     return ratio;
   };
-  step_energy(true, 200);
-  EXPECT_GT(step_energy(false, 3), 100.0);
+  step_energy(0, 200);
+  step_energy(2, 200);
+  EXPECT_GT(step_energy(1, 3), 100.0);
 }
 
 // A lone film under a steady force F (a grain pressed onto the wall through the film at the
@@ -223,4 +228,28 @@ TEST(LubricationLaw, ImplicitFilmKeepsTheSteadyCreep)
   }
   EXPECT_LT(rel_err(v_film, force / c), 1e-12);
   EXPECT_LT(rel_err(v_plain, (1.0 + load) * force / c), 1e-9);
+}
+
+// The exponential step is the exact step of a lone film under a steady force: from v_n with
+// the other forces' acceleration a_n, one step gives v_n e^-x + (a_n dt/x)(1 - e^-x), x = c dt/m,
+// at x from 1e-6 (the series) to 50; phi and psi continuous across the series' edge.
+TEST(LubricationLaw, ExponentialStepIsExactForALoneFilm)
+{
+  const double m = 1.3e-6, dt = 2e-5, a_n = -0.08;
+  for (double x : {1e-6, 5e-5, 2e-4, 0.3, 1.0, 14.3, 50.0}) {
+    const double c = x * m / dt;
+    const film::ExponentialFactors e = film::exponential_factors(x);
+    for (double v_n : {-0.01, 0.0, 0.004}) {
+      const double f_film = -c * (e.phi * v_n + e.psi * dt * a_n);
+      const double v_after = v_n + (m * a_n + f_film) * dt / m;
+      const double exact = v_n * std::exp(-x) + a_n * dt / x * (-std::expm1(-x));
+      EXPECT_NEAR(v_after, exact, 1e-13 * (std::fabs(v_n) + std::fabs(a_n * dt)))
+          << "x " << x << " v " << v_n;
+    }
+  }
+  const double edge = 1e-4;
+  const film::ExponentialFactors below = film::exponential_factors(edge * (1 - 1e-12));
+  const film::ExponentialFactors above = film::exponential_factors(edge * (1 + 1e-12));
+  EXPECT_LT(rel_err(below.phi, above.phi), 1e-12);
+  EXPECT_LT(rel_err(below.psi, above.psi), 1e-9);
 }
