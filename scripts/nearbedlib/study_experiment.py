@@ -17,6 +17,7 @@ Variants (VARIANTS): the preset's law A2 as it is, and one change each.
 """
 import math
 import os
+import shutil
 import signal
 
 from . import bedload_runs, ensemble, environment, experiment_measures
@@ -105,10 +106,14 @@ def ledger_row(experiment, variant, shift, end, summary, cpu, wall, case):
 
 def prepare_source(root, experiment, case=bedload_runs.CASE):
     """KEEP/source_<experiment>: a copy of the case whose bed of the experiment is made (the
-    states are copies of it). Returns its folder."""
+    states are copies of it). A source made before takes the case's files again (its scripts
+    and dictionaries may have changed since; the beds it made stay). Returns its folder."""
     source = os.path.join(root, f"source_{experiment}")
     bed_made = os.path.join(source, "bed_made")
-    if not os.path.isfile(bed_made):
+    if os.path.isfile(bed_made):
+        shutil.copytree(case, source, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns(*bedload_runs.RUN_OUTPUTS))
+    else:
         bedload_runs.fresh_copy(source, source=case)
         log = os.path.join(source, "Allrun.log")
         print(f"study experiment: making the bed of {experiment} in {source} (log: {log})",

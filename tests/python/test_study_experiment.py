@@ -79,3 +79,23 @@ def test_experiments_are_allruns_presets():
         assert lo < mid < hi
         # the band is symmetric about the mean (mean +- sd) to the table's rounding
         assert (mid - lo) == pytest.approx(hi - mid, abs=1.1e-3), name
+
+
+def test_a_source_made_before_takes_the_cases_files_again(tmp_path):
+    """A study's source case made before (its bed made: bed_made) takes the case's scripts and
+    dictionaries of today, so that a state with an option added since runs; the beds it made
+    and the marker stay, and no run output of the case comes with them."""
+    from nearbedlib import bedload_runs
+    case = bedload_runs.fresh_copy(tmp_path / "case")
+    (case / "Allrun.log").write_text("an output of a run of the case\n")
+    source = tmp_path / "keep" / "source_aussillous2013-A9"
+    bedload_runs.fresh_copy(source, source=case)
+    (source / "bed_made").write_text("")
+    (source / "DEM" / "bed" / "made.data").write_text("the bed the study made\n")
+    (source / "Allrun").write_text("#!/bin/sh\n# the Allrun of an older checkout\n")
+    got = se.prepare_source(str(tmp_path / "keep"), "aussillous2013-A9", str(case))
+    assert Path(got) == source
+    assert (source / "Allrun").read_bytes() == (case / "Allrun").read_bytes()
+    assert (source / "DEM" / "bed" / "made.data").read_text() == "the bed the study made\n"
+    assert (source / "bed_made").is_file()
+    assert not (source / "Allrun.log").exists()
