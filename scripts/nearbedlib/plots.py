@@ -1,4 +1,5 @@
 """Plots of a bedload run (matplotlib, Agg backend: no display needed)."""
+import itertools
 import matplotlib
 
 matplotlib.use("Agg")
@@ -136,7 +137,9 @@ def plot_experiments(path, experiments, points, laws, title):
         q = np.asarray(fn(sh), dtype=float)
         ok = np.isfinite(q) & (q > 0)
         ax.plot(sh[ok], q[ok], lw=1.2, label=label)
-    for (label, (x, xerr, y, yerr)), marker in zip(points.items(), "o^vD<>p*h"):
+    # markers cycle with the colours' 10 at a different period: every point is drawn
+    markers = itertools.cycle("o^vD<>p*hXPd")
+    for (label, (x, xerr, y, yerr)), marker in zip(points.items(), markers):
         ax.errorbar([x], [y], xerr=None if xerr is None else [[xerr], [xerr]],
                     yerr=None if yerr is None else [[min(yerr, 0.99 * y)], [yerr]],
                     fmt=marker, ms=7, capsize=3, label=label)
@@ -149,6 +152,8 @@ def plot_experiments(path, experiments, points, laws, title):
     ax.set_ylim(min(ys) / 5, max(ys) * 5)
     ax.set_xlabel(r"Shields number $Sh = 6 Re_b / Ga^2 (D/h_f)^2$")
     ax.set_ylabel(r"velocity flux $q_v \nu / ((s-1) g D^3)$")
-    ax.legend(loc="best", fontsize=7)
+    # beside the axes: with many points a legend inside would hide the experiments' boxes
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7, borderaxespad=0)
     ax.set_title(title, fontsize=9)
+    fig.set_size_inches(9.5, 5)
     _save(fig, path)
