@@ -372,12 +372,9 @@ double FixNearbedLubrication::film_force(double c, double v_n, double a_n, doubl
   case EXPLICIT:
     return film::normal_force(c, v_n);
   case IMPLICIT:
-    return film::normal_force(film::implicit_damping(c, load_i, load_j),
-                              film::film_velocity(v_n, dt, a_n));
-  case EXPONENTIAL: {
-    const film::ExponentialFactors e = film::exponential_factors(load_i + load_j);
-    return -c * (e.phi * v_n + e.psi * dt * a_n);
-  }
+    return film::implicit_force(c, v_n, dt, a_n, load_i, load_j);
+  case EXPONENTIAL:
+    return film::exponential_force(c, v_n, dt, a_n, load_i, load_j);
   }
   return 0.0;
 }
@@ -410,7 +407,7 @@ void FixNearbedLubrication::apply_films()
     }
     const double share = (j < nlocal || newton) ? 1.0 : 0.5;
     local_[PAIR_FILMS] += share;
-    local_[POWER] -= share * fn * v_n;
+    local_[POWER] += share * film::film_power(fn, v_n);
   }
   for (const WallFilm &w : wall_films_) {
     const double v_n = w.side * v[w.i][2];
@@ -418,7 +415,7 @@ void FixNearbedLubrication::apply_films()
     const double fn = film_force(w.c, v_n, a_n, load_of(w.i), 0.0, dt);
     f[w.i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
-    local_[POWER] -= fn * v_n;
+    local_[POWER] += film::film_power(fn, v_n);
   }
 
   if (newton) {

@@ -5,9 +5,9 @@
    and between a particle and a plane wall z = Z0, below a cut-off gap and down to a roughness
    gap, in a fluid of dynamic viscosity mu. The law is nearbed_lubrication_law.h; this fix finds
    the films (a granular neighbour list that it keeps complete up to the cut-off), takes each
-   film's damping through the implicit step (the particles' loads: a reverse and a forward
-   communication) or as it is (step explicit), applies the force to each pair once and sums
-   what it reports.
+   film through the implicit or the exponential step (the particles' loads and accelerations:
+   a reverse and a forward communication) or as it is (step explicit), applies the force to
+   each pair once and sums what it reports.
 
    Doc page: doc/fix_nearbed_lubrication.txt (every error of the fix is listed there)
 ---------------------------------------------------------------------- */

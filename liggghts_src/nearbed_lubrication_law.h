@@ -61,8 +61,9 @@ inline double damping(double mu, double r_eff, double gap, const Settings &s)
 //  receives -F.
 inline double normal_force(double c, double v_n) { return -c * v_n; }
 
-//- The power the film dissipates, c v_n^2 >= 0 (the kinetic energy it takes per unit time).
-inline double dissipated_power(double c, double v_n) { return c * v_n * v_n; }
+//- The power of a film force on the pair's normal relative velocity, -F v_n (the kinetic
+//  energy it takes per unit time): c v_n^2 >= 0 for the force -c v_n.
+inline double film_power(double force, double v_n) { return -force * v_n; }
 
 //- The largest damping a film reaches, at the roughness, over R_eff: c_max = 6 pi mu R_eff
 //  (1/roughness - 1/cutoff).
@@ -122,6 +123,21 @@ inline ExponentialFactors exponential_factors(double x)
 
 //- The normal relative velocity the implicit film acts on: v_n + dt a_n.
 inline double film_velocity(double v_n, double dt, double a_n) { return v_n + dt * a_n; }
+
+//- The force of one film (as normal_force) by the implicit step: -c_step (v_n + dt a_n).
+inline double implicit_force(double c, double v_n, double dt, double a_n, double load_i,
+                             double load_j)
+{
+  return normal_force(implicit_damping(c, load_i, load_j), film_velocity(v_n, dt, a_n));
+}
+
+//- The force of one film by the exponential step: -c (phi v_n + psi dt a_n), x = D_i + D_j.
+inline double exponential_force(double c, double v_n, double dt, double a_n, double load_i,
+                                double load_j)
+{
+  const ExponentialFactors e = exponential_factors(load_i + load_j);
+  return -c * (e.phi * v_n + e.psi * dt * a_n);
+}
 
 //- The smallest roughness (over R_eff) whose step ratio is `ratio` at this dt and R/m.
 inline double roughness_for_ratio(double mu, double cutoff, double dt, double radius_over_mass,

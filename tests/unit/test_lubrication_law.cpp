@@ -107,7 +107,7 @@ TEST(LubricationLaw, SymmetryAndDissipation)
     const double f = film::normal_force(c12, v_n);
     EXPECT_LT(f * v_n, 0.0) << v_n;
     EXPECT_EQ(film::normal_force(c12, -v_n), -f);
-    EXPECT_DOUBLE_EQ(film::dissipated_power(c12, v_n), -f * v_n);
+    EXPECT_DOUBLE_EQ(film::film_power(f, v_n), c12 * v_n * v_n);
   }
   EXPECT_EQ(film::normal_force(c12, 0.0), 0.0);
 }
@@ -222,7 +222,7 @@ TEST(LubricationLaw, ImplicitFilmKeepsTheSteadyCreep)
   const double c_step = film::implicit_damping(c, load, 0.0);
   double v_film = 0.0, v_plain = 0.0;
   for (int step = 0; step < 50; ++step) {
-    const double f_film = -c_step * film::film_velocity(v_film, dt, force / m);
+    const double f_film = film::implicit_force(c, v_film, dt, force / m, load, 0.0);
     v_film += (force + f_film) * dt / m;
     v_plain += (force - c_step * v_plain) * dt / m;
   }
@@ -238,9 +238,8 @@ TEST(LubricationLaw, ExponentialStepIsExactForALoneFilm)
   const double m = 1.3e-6, dt = 2e-5, a_n = -0.08;
   for (double x : {1e-6, 5e-5, 2e-4, 0.3, 1.0, 14.3, 50.0}) {
     const double c = x * m / dt;
-    const film::ExponentialFactors e = film::exponential_factors(x);
     for (double v_n : {-0.01, 0.0, 0.004}) {
-      const double f_film = -c * (e.phi * v_n + e.psi * dt * a_n);
+      const double f_film = film::exponential_force(c, v_n, dt, a_n, x, 0.0);
       const double v_after = v_n + (m * a_n + f_film) * dt / m;
       const double exact = v_n * std::exp(-x) + a_n * dt / x * (-std::expm1(-x));
       EXPECT_NEAR(v_after, exact, 1e-13 * (std::fabs(v_n) + std::fabs(a_n * dt)))
