@@ -35,11 +35,17 @@ RUN_OUTPUTS = ("processor*", "postProcessing", "[1-9]*", "0.[0-9]*", "post", "re
                "log.*", "Allrun.*")
 
 
+def copy_case_files(dest, source=CASE):
+    """The case's files without a run's outputs copied onto dest (what else dest holds stays)."""
+    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*RUN_OUTPUTS),
+                    dirs_exist_ok=True)
+    return dest
+
+
 def fresh_copy(dest, source=CASE):
     """A copy of the bedload case at dest (replacing what is there) without a run's outputs."""
     shutil.rmtree(dest, ignore_errors=True)
-    shutil.copytree(source, dest, ignore=shutil.ignore_patterns(*RUN_OUTPUTS))
-    return dest
+    return copy_case_files(dest, source)
 
 
 def allrun_environment():

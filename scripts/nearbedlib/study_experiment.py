@@ -17,7 +17,6 @@ Variants (VARIANTS): the preset's law A2 as it is, and one change each.
 """
 import math
 import os
-import shutil
 import signal
 
 from . import bedload_runs, ensemble, environment, experiment_measures
@@ -111,8 +110,7 @@ def prepare_source(root, experiment, case=bedload_runs.CASE):
     source = os.path.join(root, f"source_{experiment}")
     bed_made = os.path.join(source, "bed_made")
     if os.path.isfile(bed_made):
-        shutil.copytree(case, source, dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns(*bedload_runs.RUN_OUTPUTS))
+        bedload_runs.copy_case_files(source, source=case)
     else:
         bedload_runs.fresh_copy(source, source=case)
         log = os.path.join(source, "Allrun.log")

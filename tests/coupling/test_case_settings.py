@@ -148,12 +148,16 @@ def written(case, *args, env, timeout=600):
     text = (case / "CFD" / "constant" / "runParameters").read_text()
     body = re.search(r"^run\s*\{(.*?)^\}", text, re.M | re.S).group(1)
     run = dict(re.findall(r"^\s*(\w+)\s+\"?([^\";\s]*)\"?;", body, re.M))
+    return out, run, coupling_entry(case, "demVariables", env)
+
+
+def coupling_entry(case, entry, env):
+    """{key: value} of a sub-dictionary of couplingProperties, expanded by foamDictionary."""
     expanded = subprocess.run(
-        ["foamDictionary", "-expand", "constant/couplingProperties", "-entry", "demVariables"],
+        ["foamDictionary", "-expand", "constant/couplingProperties", "-entry", entry],
         cwd=case / "CFD", env={**env, "FOAM_CASE": str(case / "CFD")}, capture_output=True,
         text=True, check=True).stdout
-    dem = dict(re.findall(r"^\s*(\w+)\s+\"?([^\";\s]*)\"?;", expanded, re.M))
-    return out, run, dem
+    return dict(re.findall(r"^\s*(\w+)\s+\"?([^\";\s]*)\"?;", expanded, re.M))
 
 
 def hand_couple(model, d, rho_p, rho_f, nu, dt, void_fraction):
@@ -196,16 +200,6 @@ def test_defaults_unchanged(tmp_path, no_mesh):
     assert float(dem["nu"]) == 1e-4
 
 
-def bed_level(case, env):
-    """solidFraction of voidFractionCrossingCoeffs, expanded by foamDictionary."""
-    expanded = subprocess.run(
-        ["foamDictionary", "-expand", "constant/couplingProperties", "-entry",
-         "voidFractionCrossingCoeffs"],
-        cwd=case / "CFD", env={**env, "FOAM_CASE": str(case / "CFD")}, capture_output=True,
-        text=True, check=True).stdout
-    return float(re.search(r"^\s*solidFraction\s+(\S+);", expanded, re.M).group(1))
-
-
 @pytest.mark.parametrize("args,want", [
     ([], ("0", "0.001", "implicit", 0.3)),
     (["-lubrication", "1", "-roughness", "0.004", "-lubstep", "explicit", "-bedlevel", "0.45"],
@@ -217,7 +211,8 @@ def test_film_and_bed_level_reach_the_runs(tmp_path, no_mesh, args, want):
     case = copy(tmp_path)
     out, run, dem = written(case, *args, env=no_mesh)
     assert (dem["lubrication"], dem["lub_rough"], dem["lub_step"]) == want[:3]
-    assert bed_level(case, no_mesh) == want[3]
+    assert float(coupling_entry(case, "voidFractionCrossingCoeffs", no_mesh)["solidFraction"]) \
+        == want[3]
 
 
 @pytest.mark.parametrize("model,expected", [("A2", 25), ("A1", 25), ("ewy", 3), ("standard", None),
