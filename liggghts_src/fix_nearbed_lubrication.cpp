@@ -45,8 +45,8 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   size_vector = NELEMENTS;
   global_freq = 1;
   extvector = 1;
-  comm_reverse = 3;  // the force on a ghost atom (its load: 1)
-  comm_forward = 4;  // the load and the acceleration of a ghost atom's owner
+  comm_reverse = 6;  // the force and torque on a ghost atom (its two loads: 2)
+  comm_forward = 8;  // the loads, the acceleration and angular acceleration of a ghost's owner
   // the fix rebuilds the neighbour list itself when an atom moved far enough (post_integrate)
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -94,6 +94,15 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       wall_z_ = number_or_stop(error, this, arg[iarg+2], "wall zplane", elevation);
       wall_ = true;
       iarg += 3;
+    } else if (strcmp(key, "shear") == 0) {
+      require_or_stop(error, this, iarg, 1, narg, key, "yes or no");
+      const std::string value = arg[iarg+1];
+      if (value != "yes" && value != "no") {
+        std::string msg = "keyword 'shear': expected yes or no, got '" + value + "'";
+        error->fix_error(FLERR, this, msg.c_str());
+      }
+      film_.shear = value == "yes";
+      iarg += 2;
     } else if (strcmp(key, "step") == 0) {
       require_or_stop(error, this, iarg, 1, narg, key, "implicit, explicit or exponential");
       const std::string value = arg[iarg+1];
@@ -116,6 +125,10 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
 
   if (!given_.count("mu"))
     error->fix_error(FLERR, this, "missing keyword 'mu' (dynamic viscosity of the fluid)");
+  if (film_.shear && step_ == EXPLICIT)
+    error->fix_error(FLERR, this, "keyword 'shear yes' needs step implicit or exponential: with "
+                                  "the spins, a grain's shear films are too stiff for the "
+                                  "explicit step at the roughness (3.5 c_t dt/m over its films)");
   if (!(film_.roughness < film_.cutoff)) {
     std::string msg = format("keyword 'roughness': %g is not below the cutoff %g (gaps over "
                              "R_eff): the film would never act; give a roughness below the "
@@ -138,6 +151,9 @@ void FixNearbedLubrication::init()
   if (!atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs per-atom radius and mass (atom_style sphere or granular)");
   if (domain->dimension != 3) error->fix_error(FLERR, this, "works in 3d only");
+  if (film_.shear && (!atom->omega_flag || !atom->torque_flag))
+    error->fix_error(FLERR, this, "shear yes needs per-atom spin and torque (atom_style sphere "
+                                  "or granular)");
   // the pair style also makes sure that the ghost atoms carry their velocities
   if (!force->pair_match("gran", 0))
     error->fix_error(FLERR, this, "needs a granular pair style (pair_style gran ...): its "
@@ -307,9 +323,12 @@ void FixNearbedLubrication::find_pair_films()
       const double reach = radsum + film_.cutoff * r_eff;
       if (rsq >= reach * reach) continue;
       const double r = sqrt(rsq);
-      const double c = film::damping(mu_, r_eff, r - radsum, film_);
+      const double gap = r - radsum;
+      const double c = film::damping(mu_, r_eff, gap, film_);
       if (c == 0.0) continue;  // an overlap: the contact acts alone
-      pair_films_.push_back(PairFilm{i, j, c, {dx / r, dy / r, dz / r}});
+      const double ct = film_.shear ? film::shear_damping(mu_, r_eff, film::shear_shape(radius[i],
+                                                          radius[j]), gap, film_) : 0.0;
+      pair_films_.push_back(PairFilm{i, j, c, ct, {dx / r, dy / r, dz / r}});
     }
   }
 }
@@ -324,25 +343,38 @@ void FixNearbedLubrication::find_wall_films()
     const double above = x[i][2] - wall_z_;
     const double side = above >= 0.0 ? 1.0 : -1.0;
     const double radius = atom->radius[i];
-    const double c = film::damping(mu_, radius, side * above - radius, film_);
-    if (c != 0.0) wall_films_.push_back(WallFilm{i, c, side});
+    const double gap = side * above - radius;
+    const double c = film::damping(mu_, radius, gap, film_);
+    if (c == 0.0) continue;
+    const double ct = film_.shear ? film::shear_damping(mu_, radius, film::kShearShapeWall, gap,
+                                                        film_) : 0.0;
+    wall_films_.push_back(WallFilm{i, c, ct, side});
   }
 }
 
-//- D = (dt/m) sum of c of every atom's films, on its owner and then on its ghosts: each rank
-//  adds a film to the atoms it applies it to (with newton on the ghost's share goes back to
-//  its owner), so that every owner holds all of its atom's films; with it the owner's f/m of
-//  the forces so far (with newton off a ghost's own f is only this rank's part of it).
+//- D = (dt/m) sum of c and D_t = (dt/m) sum of 3.5 c_t of every atom's films, on its owner and
+//  then on its ghosts: each rank adds a film to the atoms it applies it to (with newton on the
+//  ghost's share goes back to its owner), so that every owner holds all of its atom's films;
+//  with them the owner's f/m and torque/I of the forces so far (with newton off a ghost's own f
+//  is only this rank's part of it).
 void FixNearbedLubrication::compute_loads()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool newton = force->newton_pair;
-  load_.assign(nall, 0.0);
+  load_.assign(2 * nall, 0.0);  // per atom: the squeeze films' and the shear films' loads
   for (const PairFilm &p : pair_films_) {
-    load_[p.i] += p.c;
-    if (p.j < nlocal || newton) load_[p.j] += p.c;
+    const double ct = film::kShearMobility * p.ct;
+    load_[2*p.i] += p.c;
+    load_[2*p.i+1] += ct;
+    if (p.j < nlocal || newton) {
+      load_[2*p.j] += p.c;
+      load_[2*p.j+1] += ct;
+    }
   }
-  for (const WallFilm &w : wall_films_) load_[w.i] += w.c;
+  for (const WallFilm &w : wall_films_) {
+    load_[2*w.i] += w.c;
+    load_[2*w.i+1] += film::kShearMobility * w.ct;
+  }
   if (newton) {
     reverse_load_ = true;
     comm->reverse_comm_fix(this);
@@ -350,78 +382,132 @@ void FixNearbedLubrication::compute_loads()
   }
   const double dt = update->dt;
   double **f = atom->f;
-  accel_.assign(3 * nall, 0.0);
+  accel_.assign(6 * nall, 0.0);
   for (int i = 0; i < nlocal; ++i) {
     if (!(atom->mask[i] & moved_)) {
-      load_[i] = 0.0;
+      load_[2*i] = load_[2*i+1] = 0.0;
       continue;
     }
     const double inverse_mass = 1.0 / atom->rmass[i];
-    load_[i] *= dt * inverse_mass;
-    for (int d = 0; d < 3; ++d) accel_[3*i+d] = f[i][d] * inverse_mass;
+    load_[2*i] *= dt * inverse_mass;
+    load_[2*i+1] *= dt * inverse_mass;
+    for (int d = 0; d < 3; ++d) accel_[6*i+d] = f[i][d] * inverse_mass;
+    if (film_.shear) {
+      // a solid sphere: I = 2/5 m R^2
+      const double r = atom->radius[i];
+      const double inverse_inertia = inverse_mass / (0.4 * r * r);
+      for (int d = 0; d < 3; ++d) accel_[6*i+3+d] = atom->torque[i][d] * inverse_inertia;
+    }
   }
   comm->forward_comm_fix(this);
 }
 
-//- The normal force of one film with damping c on the pair's normal relative velocity v_n
-//  (a_n that of the step's other forces, load_i/j the particles' loads), by the fix's step.
-double FixNearbedLubrication::film_force(double c, double v_n, double a_n, double load_i,
-                                         double load_j, double dt) const
+//- The coefficients of a film's force with damping c, F = -(on_velocity v + on_acceleration dt a),
+//  by the fix's step (load_i/j the particles' loads of the film's kind).
+film::StepCoefficients FixNearbedLubrication::step_coefficients(double c, double load_i,
+                                                                double load_j) const
 {
   switch (step_) {
   case EXPLICIT:
-    return film::normal_force(c, v_n);
+    return {c, 0.0};
   case IMPLICIT:
-    return film::implicit_force(c, v_n, dt, a_n, load_i, load_j);
+    return film::implicit_coefficients(c, load_i, load_j);
   case EXPONENTIAL:
-    return film::exponential_force(c, v_n, dt, a_n, load_i, load_j);
+    return film::exponential_coefficients(c, load_i, load_j);
   }
-  return 0.0;
+  return {0.0, 0.0};
 }
 
-//- The forces of the films by the fix's step, the counts and the power of the film forces on
-//  the pairs' normal relative velocities.
+//- The forces (and with the shear film the torques) of the films by the fix's step, the counts
+//  and the power of the film forces on the pairs' relative velocities.
 void FixNearbedLubrication::apply_films()
 {
   double **v = atom->v, **f = atom->f;
+  double **omega = film_.shear ? atom->omega : NULL, **torque = film_.shear ? atom->torque : NULL;
   const int nlocal = atom->nlocal;
   const bool newton = force->newton_pair;
-  if (newton) ghost_force_.assign(3 * (nlocal + atom->nghost), 0.0);
-
+  if (newton) ghost_force_.assign(6 * (nlocal + atom->nghost), 0.0);
+  const double *radius = atom->radius;
+  const double at_rest[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const double dt = update->dt;
+
   for (const PairFilm &p : pair_films_) {
     const int i = p.i, j = p.j;
     const double v_n = (v[i][0] - v[j][0]) * p.n[0] + (v[i][1] - v[j][1]) * p.n[1]
                        + (v[i][2] - v[j][2]) * p.n[2];
-    double a_n = 0.0;
-    if (step_ != EXPLICIT) {
-      const double *a_i = &accel_[3*i], *a_j = &accel_[3*j];
-      a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1] + (a_i[2] - a_j[2]) * p.n[2];
-    }
-    const double fn = film_force(p.c, v_n, a_n, load_of(i), load_of(j), dt);
-    for (int d = 0; d < 3; ++d) f[i][d] += fn * p.n[d];
-    if (j < nlocal) {
-      for (int d = 0; d < 3; ++d) f[j][d] -= fn * p.n[d];
-    } else if (newton) {
-      for (int d = 0; d < 3; ++d) ghost_force_[3*j+d] -= fn * p.n[d];
-    }
+    // the accelerations of the other forces (none with the explicit step)
+    const double *a_i = step_ != EXPLICIT ? &accel_[6*i] : at_rest;
+    const double *a_j = step_ != EXPLICIT ? &accel_[6*j] : at_rest;
+    const double a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1]
+                       + (a_i[2] - a_j[2]) * p.n[2];
+    const film::StepCoefficients squeeze = step_coefficients(p.c, load_of(i), load_of(j));
+    const double fn = -(squeeze.on_velocity * v_n + squeeze.on_acceleration * dt * a_n);
+    double force_i[3] = {fn * p.n[0], fn * p.n[1], fn * p.n[2]};
+    double torque_i[3] = {0.0, 0.0, 0.0}, torque_j[3] = {0.0, 0.0, 0.0};
     const double share = (j < nlocal || newton) ? 1.0 : 0.5;
-    local_[PAIR_FILMS] += share;
     local_[POWER] += share * film::film_power(fn, v_n);
+    if (p.ct > 0.0) {
+      double v_t[3], a_t[3], ft[3];
+      film::tangential_surface_velocity(v[i], omega[i], radius[i], v[j], omega[j], radius[j],
+                                        p.n, v_t);
+      film::tangential_surface_velocity(a_i, a_i + 3, radius[i], a_j, a_j + 3, radius[j], p.n,
+                                        a_t);
+      const film::StepCoefficients shear = film::capped_shear_coefficients(
+          step_coefficients(p.ct, shear_load_of(i), shear_load_of(j)), squeeze);
+      for (int d = 0; d < 3; ++d) {
+        ft[d] = -(shear.on_velocity * v_t[d] + shear.on_acceleration * dt * a_t[d]);
+        force_i[d] += ft[d];
+      }
+      // the surface points: x_i - R_i n takes ft, x_j + R_j n takes -ft
+      film::surface_torque(radius[i], p.n, ft, torque_i);
+      film::surface_torque(radius[j], p.n, ft, torque_j);
+      local_[POWER] -= share * (ft[0] * v_t[0] + ft[1] * v_t[1] + ft[2] * v_t[2]);
+    }
+    for (int d = 0; d < 3; ++d) f[i][d] += force_i[d];
+    if (torque) for (int d = 0; d < 3; ++d) torque[i][d] += torque_i[d];
+    if (j < nlocal) {
+      for (int d = 0; d < 3; ++d) f[j][d] -= force_i[d];
+      if (torque) for (int d = 0; d < 3; ++d) torque[j][d] += torque_j[d];
+    } else if (newton) {
+      for (int d = 0; d < 3; ++d) ghost_force_[6*j+d] -= force_i[d];
+      for (int d = 0; d < 3; ++d) ghost_force_[6*j+3+d] += torque_j[d];
+    }
+    local_[PAIR_FILMS] += share;
   }
   for (const WallFilm &w : wall_films_) {
-    const double v_n = w.side * v[w.i][2];
-    const double a_n = step_ != EXPLICIT ? w.side * accel_[3*w.i+2] : 0.0;
-    const double fn = film_force(w.c, v_n, a_n, load_of(w.i), 0.0, dt);
-    f[w.i][2] += w.side * fn;
+    const int i = w.i;
+    const double *a_i = step_ != EXPLICIT ? &accel_[6*i] : at_rest;
+    const double v_n = w.side * v[i][2];
+    const double a_n = w.side * a_i[2];
+    const film::StepCoefficients squeeze = step_coefficients(w.c, load_of(i), 0.0);
+    const double fn = -(squeeze.on_velocity * v_n + squeeze.on_acceleration * dt * a_n);
+    f[i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
     local_[POWER] += film::film_power(fn, v_n);
+    if (w.ct > 0.0) {
+      const double n[3] = {0.0, 0.0, w.side};
+      double v_t[3], a_t[3], ft[3], tq[3];
+      film::tangential_surface_velocity(v[i], omega[i], radius[i], at_rest, at_rest, 0.0, n, v_t);
+      film::tangential_surface_velocity(a_i, a_i + 3, radius[i], at_rest, at_rest, 0.0, n, a_t);
+      const film::StepCoefficients shear = film::capped_shear_coefficients(
+          step_coefficients(w.ct, shear_load_of(i), 0.0), squeeze);
+      for (int d = 0; d < 3; ++d)
+        ft[d] = -(shear.on_velocity * v_t[d] + shear.on_acceleration * dt * a_t[d]);
+      film::surface_torque(radius[i], n, ft, tq);
+      for (int d = 0; d < 3; ++d) {
+        f[i][d] += ft[d];
+        torque[i][d] += tq[d];
+      }
+      local_[POWER] -= ft[0] * v_t[0] + ft[1] * v_t[1] + ft[2] * v_t[2];
+    }
   }
 
   if (newton) {
     comm->reverse_comm_fix(this);
-    for (int i = 0; i < nlocal; ++i)
-      for (int d = 0; d < 3; ++d) f[i][d] += ghost_force_[3*i+d];
+    for (int i = 0; i < nlocal; ++i) {
+      for (int d = 0; d < 3; ++d) f[i][d] += ghost_force_[6*i+d];
+      if (torque) for (int d = 0; d < 3; ++d) torque[i][d] += ghost_force_[6*i+3+d];
+    }
   }
 }
 
@@ -431,23 +517,29 @@ int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   if (reverse_load_) {
-    for (int i = first; i < first + n; ++i) buf[m++] = load_[i];
-    return 1;
+    for (int i = first; i < first + n; ++i) {
+      buf[m++] = load_[2*i];
+      buf[m++] = load_[2*i+1];
+    }
+    return 2;
   }
   for (int i = first; i < first + n; ++i)
-    for (int d = 0; d < 3; ++d) buf[m++] = ghost_force_[3*i+d];
-  return 3;
+    for (int d = 0; d < 6; ++d) buf[m++] = ghost_force_[6*i+d];
+  return 6;
 }
 
 void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   if (reverse_load_) {
-    for (int k = 0; k < n; ++k) load_[list[k]] += buf[m++];
+    for (int k = 0; k < n; ++k) {
+      load_[2*list[k]] += buf[m++];
+      load_[2*list[k]+1] += buf[m++];
+    }
     return;
   }
   for (int k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) ghost_force_[3*list[k]+d] += buf[m++];
+    for (int d = 0; d < 6; ++d) ghost_force_[6*list[k]+d] += buf[m++];
 }
 
 int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
@@ -455,10 +547,11 @@ int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
-    buf[m++] = load_[i];
-    for (int d = 0; d < 3; ++d) buf[m++] = accel_[3*i+d];
+    buf[m++] = load_[2*i];
+    buf[m++] = load_[2*i+1];
+    for (int d = 0; d < 6; ++d) buf[m++] = accel_[6*i+d];
   }
-  return 4;
+  return 8;
 }
 
 void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
@@ -466,8 +559,9 @@ void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int i = first + k;
-    load_[i] = buf[m++];
-    for (int d = 0; d < 3; ++d) accel_[3*i+d] = buf[m++];
+    load_[2*i] = buf[m++];
+    load_[2*i+1] = buf[m++];
+    for (int d = 0; d < 6; ++d) accel_[6*i+d] = buf[m++];
   }
 }
 

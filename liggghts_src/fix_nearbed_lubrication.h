@@ -3,7 +3,8 @@
 
    The normal squeeze-film force between the particles of the group (moving and static alike)
    and between a particle and a plane wall z = Z0, below a cut-off gap and down to a roughness
-   gap, in a fluid of dynamic viscosity mu. The law is nearbed_lubrication_law.h; this fix finds
+   gap, in a fluid of dynamic viscosity mu; with 'shear yes' the shear film's force and torques
+   on the relative surface velocity beside it. The law is nearbed_lubrication_law.h; this fix finds
    the films (a granular neighbour list that it keeps complete up to the cut-off), takes each
    film through the implicit or the exponential step (the particles' loads and accelerations:
    a reverse and a forward communication) or as it is (step explicit), applies the force to
@@ -68,19 +69,21 @@ class FixNearbedLubrication : public Fix {
   std::vector<double> x_built_;
   double trigger_;
 
-  // newton on: the force on ghost atoms, summed into their owners
+  // newton on: the force and torque on ghost atoms (6 per atom), summed into their owners
   std::vector<double> ghost_force_;
 
-  // the films of this step: pairs (atoms, damping c, unit normal from j to i) and walls (atom,
-  // c, side), and each atom's load D = (dt/m) sum of c (local and ghost atoms; 0 for the
-  // atoms no integrator moves) that the implicit step divides by
-  struct PairFilm { int i, j; double c, n[3]; };
-  struct WallFilm { int i; double c, side; };
+  // the films of this step: pairs (atoms, damping c of the squeeze film and c_t of the shear
+  // film, unit normal from j to i) and walls (atom, c, c_t, side), and each atom's loads
+  // D = (dt/m) sum of c and D_t = (dt/m) sum of 3.5 c_t (2 per atom, local and ghost atoms; 0
+  // for the atoms no integrator moves) that the implicit step divides by
+  struct PairFilm { int i, j; double c, ct, n[3]; };
+  struct WallFilm { int i; double c, ct, side; };
   std::vector<PairFilm> pair_films_;
   std::vector<WallFilm> wall_films_;
   std::vector<double> load_;
-  // the acceleration f/m of the step's other forces (0 for the atoms no integrator moves),
-  // local and ghost atoms: the implicit film acts on v + dt f/m
+  // the acceleration f/m and angular acceleration torque/I of the step's other forces (6 per
+  // atom; 0 for the atoms no integrator moves), local and ghost atoms: the implicit film acts
+  // on v + dt f/m (and the shear film on the surface velocity the spins add to it)
   std::vector<double> accel_;
   int moved_;            // group bits of the integrated atoms (set at init)
   bool reverse_load_;    // the reverse communication carries the load (else the forces)
@@ -101,9 +104,10 @@ class FixNearbedLubrication : public Fix {
   void find_wall_films();
   void compute_loads();
   void apply_films();
-  double film_force(double c, double v_n, double a_n, double load_i, double load_j,
-                    double dt) const;
-  double load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[i]; }
+  nearbed::lubrication::StepCoefficients step_coefficients(double c, double load_i,
+                                                           double load_j) const;
+  double load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[2*i]; }
+  double shear_load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[2*i+1]; }
 };
 
 }

@@ -13,6 +13,14 @@
    and no force at an overlap (the contact model acts alone). Gaps are in units of R_eff
    (eps = h / R_eff, the small parameter of the lubrication expansion). Pure functions with no
    LIGGGHTS types: the fix nearbed/lubrication and the unit tests call these.
+
+   The shear film (optional): the leading, logarithmic term of the tangential resistance as the
+   gap closes, for two spheres (Jeffrey & Onishi 1984, J. Fluid Mech. 139:261, Y^A_11:
+   6 pi mu a1 4 beta (2 + beta + 2 beta^2) / (15 (1 + beta)^3) ln(1/xi), beta = a2/a1) and a
+   sphere and a plane wall (beta -> infinity: 6 pi mu a (8/15) ln(a/h), Goldman, Cox & Brenner
+   1967, Chem. Eng. Sci. 22:637), acting on the relative velocity of the two surfaces at the gap
+   (translations and spins together, as pair lubricate of LAMMPS does), with the normal film's
+   cut-off and roughness: ln(h_cut / max(h, h_r)).
 ---------------------------------------------------------------------- */
 
 #ifndef NEARBED_LUBRICATION_LAW_H
@@ -40,6 +48,7 @@ constexpr double kDefaultRoughness = 1e-3;
 struct Settings {
   double cutoff = kDefaultCutoff;
   double roughness = kDefaultRoughness;
+  bool shear = false;  // the shear film beside the squeeze film
 };
 
 //- R_eff of two spheres, R1 R2 / (R1 + R2); a sphere and a wall have R_eff = R.
@@ -54,6 +63,59 @@ inline double damping(double mu, double r_eff, double gap, const Settings &s)
   if (!(gap >= 0.0 && gap < h_cut)) return 0.0;
   const double h = gap > s.roughness * r_eff ? gap : s.roughness * r_eff;
   return kSqueezePrefactor * mu * r_eff * r_eff * (1.0 / h - 1.0 / h_cut);
+}
+
+//- The shear film's shape factor over 6 pi mu R_eff: Jeffrey & Onishi's Y^A_11 coefficient
+//  a1 4 beta (2 + beta + 2 beta^2) / (15 (1 + beta)^3) written with R_eff, symmetric in the radii,
+//  (4/15) (2 R1^2 + R1 R2 + 2 R2^2) / (R1 + R2)^2: 1/3 for equal spheres, 8/15 for the wall.
+inline double shear_shape(double r1, double r2)
+{
+  const double sum = r1 + r2;
+  return 4.0 / 15.0 * (2.0 * r1 * r1 + r1 * r2 + 2.0 * r2 * r2) / (sum * sum);
+}
+
+//- A sphere against a plane wall (R2 -> infinity).
+constexpr double kShearShapeWall = 8.0 / 15.0;
+
+//- The damping coefficient of the shear film, F_t = -c_t v_t on the relative surface velocity:
+//  c_t = 6 pi mu R_eff shape ln(h_cut / max(h, h_r)) for 0 <= h < h_cut, 0 beyond, at an overlap
+//  and for NaN (the cut-off and roughness of the squeeze film).
+inline double shear_damping(double mu, double r_eff, double shape, double gap, const Settings &s)
+{
+  const double h_cut = s.cutoff * r_eff;
+  if (!(gap >= 0.0 && gap < h_cut)) return 0.0;
+  const double h = gap > s.roughness * r_eff ? gap : s.roughness * r_eff;
+  return kSqueezePrefactor * mu * r_eff * shape * std::log(h_cut / h);
+}
+
+//- How much faster a tangential force at the surface changes the relative surface velocity than
+//  a normal force the normal one: 1/m + R^2/I = 3.5/m for a solid sphere (I = 2/5 m R^2).
+constexpr double kShearMobility = 3.5;
+
+//- The relative velocity of the surfaces of sphere 1 (centre velocity v1, spin w1, radius r1)
+//  and sphere 2 at the gap, n the unit normal from 2 to 1: the surface points are x1 - r1 n and
+//  x2 + r2 n, so v1 - v2 - (r1 w1 + r2 w2) x n (a wall at rest: v2 = w2 = 0, r2 = 0); and its
+//  part tangential to n.
+inline void tangential_surface_velocity(const double v1[3], const double w1[3], double r1,
+                                        const double v2[3], const double w2[3], double r2,
+                                        const double n[3], double out[3])
+{
+  double s[3], rel[3];
+  for (int d = 0; d < 3; ++d) s[d] = r1 * w1[d] + r2 * w2[d];
+  rel[0] = v1[0] - v2[0] - (s[1] * n[2] - s[2] * n[1]);
+  rel[1] = v1[1] - v2[1] - (s[2] * n[0] - s[0] * n[2]);
+  rel[2] = v1[2] - v2[2] - (s[0] * n[1] - s[1] * n[0]);
+  const double along = rel[0] * n[0] + rel[1] * n[1] + rel[2] * n[2];
+  for (int d = 0; d < 3; ++d) out[d] = rel[d] - along * n[d];
+}
+
+//- The torque on a sphere of radius r from a force F at its surface point x - r n:
+//  (-r n) x F.
+inline void surface_torque(double r, const double n[3], const double f[3], double out[3])
+{
+  out[0] = -r * (n[1] * f[2] - n[2] * f[1]);
+  out[1] = -r * (n[2] * f[0] - n[0] * f[2]);
+  out[2] = -r * (n[0] * f[1] - n[1] * f[0]);
 }
 
 //- The force on sphere 1 along the unit normal n from sphere 2 (or the wall) to sphere 1,
@@ -137,6 +199,41 @@ inline double exponential_force(double c, double v_n, double dt, double a_n, dou
 {
   const ExponentialFactors e = exponential_factors(load_i + load_j);
   return -c * (e.phi * v_n + e.psi * dt * a_n);
+}
+
+//- A film's force by a stable step as two coefficients, F = -(on_velocity v + on_acceleration
+//  dt a): the implicit step's c_step and c_step, the exponential step's c phi(x) and c psi(x).
+struct StepCoefficients { double on_velocity, on_acceleration; };
+
+inline StepCoefficients implicit_coefficients(double c, double load_i, double load_j)
+{
+  const double c_step = implicit_damping(c, load_i, load_j);
+  return {c_step, c_step};
+}
+
+inline StepCoefficients exponential_coefficients(double c, double load_i, double load_j)
+{
+  const ExponentialFactors e = exponential_factors(load_i + load_j);
+  return {c * e.phi, c * e.psi};
+}
+
+//- The shear film's step. Its loads are its own, D_t = (dt/m) sum of kShearMobility c_t (a lone
+//  shear film is then backward Euler, or exact, of its surface velocity's decay, whatever the
+//  squeeze film beside it does), and its coefficients are capped at those of the pair's squeeze
+//  film over kShearMobility. Why the cap keeps the step stable: a pair's dissipation
+//  c_n (dv . n)^2 + c_t |v_t|^2 is at most 2 max(c_n, 3.5 c_t) over the pair of (m |v|^2 + I |w|^2)/m
+//  of each sphere ((|v_i| + R_i |w_i|)^2 <= (3.5/m_i)(m_i |v_i|^2 + I_i |w_i|^2)), so with
+//  3.5 c_t,step <= c_n,step the squeeze films' bound (implicit_damping) holds for both together.
+//  A lone film never reaches the cap where c_n >= 3.5 c_t, which holds at every gap for cut-offs
+//  up to 0.53 R_eff (c_n / (3.5 c_t) falls with the gap to 1/(3.5 shape cutoff) at the cut-off);
+//  it binds for the weak films of a particle whose other films are stiff.
+inline StepCoefficients capped_shear_coefficients(StepCoefficients shear,
+                                                  StepCoefficients squeeze)
+{
+  const double limit = squeeze.on_velocity / kShearMobility;
+  if (!(shear.on_velocity > limit)) return shear;
+  const double scale = limit / shear.on_velocity;
+  return {shear.on_velocity * scale, shear.on_acceleration * scale};
 }
 
 //- The smallest roughness (over R_eff) whose step ratio is `ratio` at this dt and R/m.

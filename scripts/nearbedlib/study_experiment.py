@@ -73,6 +73,10 @@ VARIANTS = {
                                     "coefficient Biegert et al. (2017, sec. 5.3, after "
                                     "Dieterich 1972) take while a contact sticks: with 0.15 the "
                                     "bracket of their stick-slip friction"),
+    "lubrication-shear": (["-lubrication", "1", "-lubshear", "1"],
+                          "the squeeze film and the shear film beside it (the tangential "
+                          "resistance on the grains' relative surface velocity, Jeffrey & "
+                          "Onishi 1984, with its torques), implicit step"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),

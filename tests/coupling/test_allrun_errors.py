@@ -36,8 +36,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] [-lubcutoff C] "
-         "[-lubstep implicit|explicit|exponential] [-friction MU] [-bedlevel PHI] "
-         "[-selfinduced none|stokeslet] [-only bed]")
+         "[-lubstep implicit|explicit|exponential] [-lubshear 0|1] [-friction MU] "
+         "[-bedlevel PHI] [-selfinduced none|stokeslet] [-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
@@ -85,6 +85,8 @@ BAD_OPTIONS = [
                              "roughness), explicit (the roughness raised to the DEM step's "
                              "limit) or exponential (the exact step of a lone film, stable at "
                              "any roughness)"),
+    ("-lubshear", "yes", "0 (the squeeze film alone) or 1 (the shear film beside it: fix "
+                         "nearbed/lubrication shear yes)"),
     ("-bedlevel", "1", BEDLEVEL),
     ("-bedlevel", "0", BEDLEVEL),
     ("-roughness", "0", ROUGHNESS),
@@ -135,6 +137,20 @@ def test_film_settings_need_the_film(case, option, value):
     assert (out.returncode, out.stdout) == (1, "")
     assert out.stderr == (f"Allrun: {option} without -lubrication 1: it sets the squeeze film, "
                           f"which is off; {USAGE}\n")
+
+
+def test_shear_film_needs_the_film_and_a_stable_step(case):
+    """-lubshear 1 without the film, or with the explicit step (the fix refuses it: its shear
+    films are too stiff for it), is refused before anything runs."""
+    out = allrun(case, "-lubshear", "1")
+    assert (out.returncode, out.stdout) == (1, "")
+    assert out.stderr == ("Allrun: -lubshear without -lubrication 1: the shear film goes beside "
+                          f"the squeeze film, which is off; {USAGE}\n")
+    out = allrun(case, "-lubrication", "1", "-lubshear", "1", "-lubstep", "explicit")
+    assert (out.returncode, out.stdout) == (1, "")
+    assert out.stderr == ("Allrun: -lubshear 1 with -lubstep explicit: the shear film needs the "
+                          "implicit or the exponential step (with the spins its films are too "
+                          f"stiff for the explicit step at the roughness); {USAGE}\n")
 
 
 def test_roughness_below_the_cutoff_given(case):

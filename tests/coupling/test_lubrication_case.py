@@ -15,7 +15,8 @@ from nearbedlib import bedload_runs
 @pytest.mark.parametrize("options,step", [([], "implicit"),
                                           (["-lubstep", "explicit"], "explicit"),
                                           (["-lubstep", "exponential"], "exponential"),
-                                          (["-roughness", "0.004"], "implicit")])
+                                          (["-roughness", "0.004"], "implicit"),
+                                          (["-lubshear", "1"], "implicit")])
 def test_lubrication_option_sets_up_the_film_and_dry_contacts(tmp_path, options, step):
     case = bedload_runs.fresh_copy(tmp_path / "bedload")
     out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-lubrication", "1"]
@@ -24,9 +25,11 @@ def test_lubrication_option_sets_up_the_film_and_dry_contacts(tmp_path, options,
     log = (case / "DEM" / "log.liggghts").read_text()
     line = re.search(r"^lubrication: mu=(\S+) Pa s, cutoff (\S+) R_eff, roughness (\S+) R_eff "
                      r"\(asked (\S+)\), step (\S+) \(the explicit step is stable from (\S+) "
-                     r"R_eff at (\S+) s\), floor at z=(\S+)$", log, re.M)
+                     r"R_eff at (\S+) s\), shear film (\S+), floor at z=(\S+)$", log, re.M)
     assert line, "the lubrication line of the DEM log"
-    mu, cutoff, rough, asked, got_step, stable, dt, floor = line.groups()
+    mu, cutoff, rough, asked, got_step, stable, dt, shear, floor = line.groups()
+    assert shear == ("yes" if "-lubshear" in options else "no")
+    assert re.search(rf"^fix lub all nearbed/lubrication .* shear {shear}$", log, re.M)
     assert abs(float(mu) - 1000 * 1e-4) < 1e-12          # rho_f nu of DEM/grains.include
     want_asked = float(options[1]) if "-roughness" in options else 1e-3
     assert float(cutoff) == 0.1 and float(asked) == want_asked and float(dt) == 2e-5

@@ -33,6 +33,11 @@ ARGUMENTS = [
     ("mu 0.1 step backward", "keyword 'step': unknown step 'backward'; expected implicit, "
                              "explicit or exponential"),
     ("mu 0.1 step implicit step explicit", "keyword 'step' given twice"),
+    ("mu 0.1 shear", "keyword 'shear': missing value(s), expected yes or no"),
+    ("mu 0.1 shear on", "keyword 'shear': expected yes or no, got 'on'"),
+    ("mu 0.1 shear yes step explicit",
+     "keyword 'shear yes' needs step implicit or exponential: with the spins, a grain's shear "
+     "films are too stiff for the explicit step at the roughness (3.5 c_t dt/m over its films)"),
     ("mu 0.1 colour red", "unknown keyword 'colour'"),
 ]
 

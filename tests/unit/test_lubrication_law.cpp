@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace film = nearbed::lubrication;
 
@@ -251,4 +253,219 @@ TEST(LubricationLaw, ExponentialStepIsExactForALoneFilm)
   const film::ExponentialFactors above = film::exponential_factors(edge * (1 + 1e-12));
   EXPECT_LT(rel_err(below.phi, above.phi), 1e-12);
   EXPECT_LT(rel_err(below.psi, above.psi), 1e-9);
+}
+
+// The shear film's shape: Jeffrey & Onishi's (1984) Y^A_11 log coefficient
+// a1 4 beta (2 + beta + 2 beta^2) / (15 (1 + beta)^3), beta = a2/a1, typed here, equals
+// R_eff shear_shape for radius ratios 0.1 .. 10, whichever sphere is first; 1/3 for equal
+// spheres (Y^A = 1/6 ln(1/xi) of a = 2 R_eff), and it tends to the wall's 8/15 (Goldman, Cox &
+// Brenner 1967) as R2 -> infinity.
+TEST(LubricationLaw, ShearShapeIsJeffreyOnishiYA)
+{
+  EXPECT_DOUBLE_EQ(film::shear_shape(kRadius, kRadius), 1.0 / 3.0);
+  for (double beta : {0.1, 0.5, 0.9, 1.0, 2.0, 10.0}) {
+    const double a1 = kRadius, a2 = beta * kRadius;
+    const double ya = a1 * 4.0 * beta * (2.0 + beta + 2.0 * beta * beta)
+                      / (15.0 * std::pow(1.0 + beta, 3));
+    const double r_eff = film::effective_radius(a1, a2);
+    EXPECT_LT(rel_err(r_eff * film::shear_shape(a1, a2), ya), 1e-14) << beta;
+    EXPECT_DOUBLE_EQ(film::shear_shape(a1, a2), film::shear_shape(a2, a1));
+  }
+  EXPECT_LT(rel_err(film::shear_shape(kRadius, 1e6 * kRadius), film::kShearShapeWall), 1e-5);
+  EXPECT_DOUBLE_EQ(film::kShearShapeWall, 8.0 / 15.0);
+}
+
+// c_t = 6 pi mu R_eff shape ln(h_cut / max(h, h_r)): the leading log term far below the
+// cut-off (by hand, equal spheres R_eff 2.5e-4, h = 1e-3 R_eff: 6 pi 0.1 2.5e-4 (1/3) ln(100)
+// = 7.2339e-4 kg/s), zero at and beyond the cut-off and continuous there, held at the
+// roughness below it, zero at an overlap and for NaN.
+TEST(LubricationLaw, ShearDampingCutoffRoughnessOverlap)
+{
+  const film::Settings s;  // cutoff 0.1, roughness 1e-3 over R_eff
+  const double r_eff = 0.5 * kRadius, shape = 1.0 / 3.0;
+  const double at_roughness = film::shear_damping(kMu, r_eff, shape, 1e-3 * r_eff, s);
+  EXPECT_NEAR(at_roughness, 7.2339e-4, 1e-7);
+  EXPECT_DOUBLE_EQ(at_roughness, 6.0 * M_PI * kMu * r_eff * shape * std::log(100.0));
+  for (double f : {0.0, 0.2, 0.999})
+    EXPECT_DOUBLE_EQ(film::shear_damping(kMu, r_eff, shape, f * 1e-3 * r_eff, s), at_roughness);
+  const double h_cut = s.cutoff * r_eff;
+  EXPECT_EQ(film::shear_damping(kMu, r_eff, shape, h_cut, s), 0.0);
+  EXPECT_EQ(film::shear_damping(kMu, r_eff, shape, 3.0 * h_cut, s), 0.0);
+  EXPECT_LT(film::shear_damping(kMu, r_eff, shape, h_cut * (1 - 1e-9), s), 1e-9 * at_roughness);
+  EXPECT_EQ(film::shear_damping(kMu, r_eff, shape, -1e-12, s), 0.0);
+  EXPECT_EQ(film::shear_damping(kMu, r_eff, shape, std::nan(""), s), 0.0);
+  // between roughness and cut-off: the log, decreasing with the gap
+  const double mid = film::shear_damping(kMu, r_eff, shape, 0.01 * r_eff, s);
+  EXPECT_LT(rel_err(mid, 6.0 * M_PI * kMu * r_eff * shape * std::log(10.0)), 1e-14);
+  EXPECT_LT(mid, at_roughness);
+}
+
+// The relative surface velocity: a sphere rolling without slip on another at rest (v1 = w1 x
+// (r1 n), surface point at rest) has v_t = 0; a pure slide keeps its tangential velocity and
+// drops the normal part; spins add -(r1 w1 + r2 w2) x n. The surface torque is (-r n) x F, the
+// torque of F at x - r n (here n = z, F = x: (-r z) x x = -r y).
+TEST(LubricationLaw, SurfaceVelocityAndTorque)
+{
+  const double n[3] = {0.0, 0.0, 1.0}, rest[3] = {0.0, 0.0, 0.0};
+  const double r1 = 5e-4, r2 = 3e-4;
+  double out[3];
+  // rolling on a sphere at rest: w1 = (0, 2, 0) rad/s gives v1 = w1 x (r1 n) = (2 r1, 0, 0)
+  const double w1[3] = {0.0, 2.0, 0.0}, v_roll[3] = {2.0 * r1, 0.0, 0.0};
+  film::tangential_surface_velocity(v_roll, w1, r1, rest, rest, r2, n, out);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(out[d], 0.0, 1e-18);
+  const double v_slide[3] = {0.01, -0.02, 0.5};
+  film::tangential_surface_velocity(v_slide, rest, r1, rest, rest, r2, n, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.01);
+  EXPECT_DOUBLE_EQ(out[1], -0.02);
+  EXPECT_EQ(out[2], 0.0);
+  // the second sphere's spin about x: -(r2 w2) x n = -(r2 3, 0, 0) x z = (0, 3 r2, 0)
+  const double w2[3] = {3.0, 0.0, 0.0};
+  film::tangential_surface_velocity(rest, rest, r1, rest, w2, r2, n, out);
+  EXPECT_DOUBLE_EQ(out[1], 3.0 * r2);
+  EXPECT_EQ(out[0], 0.0);
+  const double f[3] = {1.0, 0.0, 0.0};
+  film::surface_torque(r1, n, f, out);
+  EXPECT_EQ(out[0], 0.0);
+  EXPECT_DOUBLE_EQ(out[1], -r1);
+  EXPECT_EQ(out[2], 0.0);
+}
+
+// kShearMobility: a force F at the surface of a solid sphere (I = 2/5 m R^2) changes the surface
+// point's velocity at F/m + R (R F / I) = 3.5 F/m.
+TEST(LubricationLaw, ShearMobilityOfASolidSphere)
+{
+  const double m = 1.3e-6, r = kRadius, inertia = 0.4 * m * r * r;
+  EXPECT_DOUBLE_EQ(film::kShearMobility * (1.0 / m), 1.0 / m + r * r / inertia);
+}
+
+// The cap of the shear film's coefficients at the squeeze film's over 3.5: untouched below it,
+// scaled (both coefficients alike) to it above.
+TEST(LubricationLaw, ShearCoefficientsCappedAtTheSqueezeFilms)
+{
+  const film::StepCoefficients squeeze = {7.0, 5.0};
+  const film::StepCoefficients weak = film::capped_shear_coefficients({1.5, 1.0}, squeeze);
+  EXPECT_EQ(weak.on_velocity, 1.5);
+  EXPECT_EQ(weak.on_acceleration, 1.0);
+  const film::StepCoefficients stiff = film::capped_shear_coefficients({4.0, 3.0}, squeeze);
+  EXPECT_DOUBLE_EQ(stiff.on_velocity, 2.0);
+  EXPECT_DOUBLE_EQ(stiff.on_acceleration, 1.5);
+  // a lone film with c_n >= 3.5 c_t never reaches the cap (implicit and exponential steps; at
+  // c_n = 3.5 c_t, and for the exponential step in the stiff limit, where c phi(x) -> m*/dt for
+  // both, it meets it, to round-off)
+  for (double k : {1.0, 1.5, 10.0, 185.0}) {
+    for (double x_t : {1e-3, 0.5, 3.0, 40.0}) {
+      const double ct = 1.0, cn = k * film::kShearMobility * ct;
+      const double x_n = k * x_t;
+      const film::StepCoefficients s = film::implicit_coefficients(ct, x_t, 0.0);
+      EXPECT_GE(film::capped_shear_coefficients(s, film::implicit_coefficients(cn, x_n, 0.0))
+                    .on_velocity, s.on_velocity * (1.0 - 1e-14)) << k << " " << x_t;
+      const film::StepCoefficients e = film::exponential_coefficients(ct, x_t, 0.0);
+      EXPECT_GE(film::capped_shear_coefficients(e, film::exponential_coefficients(cn, x_n, 0.0))
+                    .on_velocity, e.on_velocity * (1.0 - 1e-14)) << k << " " << x_t;
+    }
+  }
+}
+
+// Squeeze and shear films together in a cluster of 7 spheres of unequal masses and radii, every
+// pair a film with its own c dt/m* up to 1e3 for both kinds (the shear film at times stiffer
+// than its squeeze film allows, 3.5 c_t > c_n: the cap acts), translations and spins updated
+// from the films' forces and torques of the current ones (the fix's step, no other forces).
+// With the implicit and the exponential steps the kinetic energy, spins included, falls at
+// every step.
+TEST(LubricationLaw, SqueezeAndShearFilmsTogetherAreStable)
+{
+  const int n = 7;
+  const double dt = 1.0;
+  const double mass[n] = {1.0, 0.3, 2.0, 0.7, 1.0, 5.0, 0.9};
+  const double radius[n] = {1.0, 0.7, 1.3, 0.9, 1.0, 1.7, 0.95};
+  const double pos[n][3] = {{0, 0, 0}, {1.8, 0.2, 0}, {0.3, 2.2, 0.4}, {-1.9, 0.5, 0.3},
+                            {0.2, -0.4, 2.1}, {2.6, 2.5, 1.0}, {-0.8, -1.9, -0.6}};
+  struct Film { int i, j; double c, ct, n[3]; };
+  std::vector<Film> films;
+  unsigned seed = 12345u;
+  auto uniform = [&seed]() {  // a small LCG: the same stiffnesses every run
+    seed = 1664525u * seed + 1013904223u;
+    return (seed >> 8) / double(1u << 24);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      Film f{i, j, 0.0, 0.0, {0, 0, 0}};
+      double len = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        f.n[d] = pos[i][d] - pos[j][d];
+        len += f.n[d] * f.n[d];
+      }
+      for (int d = 0; d < 3; ++d) f.n[d] /= std::sqrt(len);
+      const double m_star = mass[i] * mass[j] / (mass[i] + mass[j]);
+      f.c = std::pow(10.0, 3.0 * uniform()) * m_star / dt;
+      f.ct = std::pow(10.0, 3.0 * uniform()) * m_star / dt / film::kShearMobility;
+      films.push_back(f);
+    }
+  int capped = 0;
+  auto run = [&](bool exponential, bool cap, int steps) {
+    double load[n] = {0}, shear_load[n] = {0};
+    for (const Film &f : films) {
+      for (int k : {f.i, f.j}) {
+        load[k] += f.c * dt / mass[k];
+        shear_load[k] += film::kShearMobility * f.ct * dt / mass[k];
+      }
+    }
+    double v[n][3], w[n][3];
+    for (int k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d) {
+        v[k][d] = uniform() - 0.5;
+        w[k][d] = (uniform() - 0.5) / radius[k];
+      }
+    auto energy = [&]() {
+      double e = 0.0;
+      for (int k = 0; k < n; ++k)
+        for (int d = 0; d < 3; ++d)
+          e += 0.5 * mass[k] * (v[k][d] * v[k][d]
+                                + 0.4 * radius[k] * radius[k] * w[k][d] * w[k][d]);
+      return e;
+    };
+    double before = energy(), largest_ratio = 0.0;
+    for (int s = 0; s < steps; ++s) {
+      double f[n][3] = {{0}}, t[n][3] = {{0}};
+      for (const Film &p : films) {
+        const int i = p.i, j = p.j;
+        auto coefficients = [&](double c, double li, double lj) {
+          return exponential ? film::exponential_coefficients(c, li, lj)
+                             : film::implicit_coefficients(c, li, lj);
+        };
+        const film::StepCoefficients squeeze = coefficients(p.c, load[i], load[j]);
+        film::StepCoefficients shear = coefficients(p.ct, shear_load[i], shear_load[j]);
+        if (cap) {
+          const film::StepCoefficients c = film::capped_shear_coefficients(shear, squeeze);
+          capped += c.on_velocity < shear.on_velocity;
+          shear = c;
+        }
+        double v_n = 0.0, v_t[3], ft[3], ti[3], tj[3];
+        for (int d = 0; d < 3; ++d) v_n += (v[i][d] - v[j][d]) * p.n[d];
+        film::tangential_surface_velocity(v[i], w[i], radius[i], v[j], w[j], radius[j], p.n, v_t);
+        for (int d = 0; d < 3; ++d) ft[d] = -shear.on_velocity * v_t[d];
+        film::surface_torque(radius[i], p.n, ft, ti);
+        film::surface_torque(radius[j], p.n, ft, tj);
+        for (int d = 0; d < 3; ++d) {
+          const double fd = -squeeze.on_velocity * v_n * p.n[d] + ft[d];
+          f[i][d] += fd;
+          f[j][d] -= fd;
+          t[i][d] += ti[d];
+          t[j][d] += tj[d];
+        }
+      }
+      for (int k = 0; k < n; ++k)
+        for (int d = 0; d < 3; ++d) {
+          v[k][d] += f[k][d] * dt / mass[k];
+          w[k][d] += t[k][d] * dt / (0.4 * mass[k] * radius[k] * radius[k]);
+        }
+      const double e = energy();
+      largest_ratio = std::max(largest_ratio, e / before);
+      before = e;
+    }
+    return largest_ratio;
+  };
+  EXPECT_LT(run(false, true, 300), 1.0);
+  EXPECT_LT(run(true, true, 300), 1.0);
+  EXPECT_GT(capped, 0);
 }
