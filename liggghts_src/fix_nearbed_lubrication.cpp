@@ -45,8 +45,11 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   size_vector = NELEMENTS;
   global_freq = 1;
   extvector = 1;
-  comm_reverse = 6;  // the force and torque on a ghost atom (its two loads: 2)
-  comm_forward = 8;  // the loads, the acceleration and angular acceleration of a ghost's owner
+  // a ghost atom's force back to its owner (with the shear film its torque too; the loads: 1
+  // or 2), and its owner's load and acceleration forward (with the shear film the shear load
+  // and the angular acceleration too)
+  comm_reverse = film_.shear ? 6 : 3;
+  comm_forward = film_.shear ? 8 : 4;
   // the fix rebuilds the neighbour list itself when an atom moved far enough (post_integrate)
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -516,30 +519,34 @@ void FixNearbedLubrication::apply_films()
 int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  const bool shear = film_.shear;
   if (reverse_load_) {
     for (int i = first; i < first + n; ++i) {
       buf[m++] = load_[2*i];
-      buf[m++] = load_[2*i+1];
+      if (shear) buf[m++] = load_[2*i+1];
     }
-    return 2;
+    return shear ? 2 : 1;
   }
+  const int size = shear ? 6 : 3;
   for (int i = first; i < first + n; ++i)
-    for (int d = 0; d < 6; ++d) buf[m++] = ghost_force_[6*i+d];
-  return 6;
+    for (int d = 0; d < size; ++d) buf[m++] = ghost_force_[6*i+d];
+  return size;
 }
 
 void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  const bool shear = film_.shear;
   if (reverse_load_) {
     for (int k = 0; k < n; ++k) {
       load_[2*list[k]] += buf[m++];
-      load_[2*list[k]+1] += buf[m++];
+      if (shear) load_[2*list[k]+1] += buf[m++];
     }
     return;
   }
+  const int size = shear ? 6 : 3;
   for (int k = 0; k < n; ++k)
-    for (int d = 0; d < 6; ++d) ghost_force_[6*list[k]+d] += buf[m++];
+    for (int d = 0; d < size; ++d) ghost_force_[6*list[k]+d] += buf[m++];
 }
 
 int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
@@ -548,10 +555,13 @@ int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
     buf[m++] = load_[2*i];
-    buf[m++] = load_[2*i+1];
-    for (int d = 0; d < 6; ++d) buf[m++] = accel_[6*i+d];
+    for (int d = 0; d < 3; ++d) buf[m++] = accel_[6*i+d];
+    if (film_.shear) {
+      buf[m++] = load_[2*i+1];
+      for (int d = 3; d < 6; ++d) buf[m++] = accel_[6*i+d];
+    }
   }
-  return 8;
+  return film_.shear ? 8 : 4;
 }
 
 void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
@@ -560,8 +570,11 @@ void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
   for (int k = 0; k < n; ++k) {
     const int i = first + k;
     load_[2*i] = buf[m++];
-    load_[2*i+1] = buf[m++];
-    for (int d = 0; d < 6; ++d) accel_[6*i+d] = buf[m++];
+    for (int d = 0; d < 3; ++d) accel_[6*i+d] = buf[m++];
+    if (film_.shear) {
+      load_[2*i+1] = buf[m++];
+      for (int d = 3; d < 6; ++d) accel_[6*i+d] = buf[m++];
+    }
   }
 }
 

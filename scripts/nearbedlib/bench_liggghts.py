@@ -18,7 +18,8 @@ Two parts, printed as Markdown tables:
 3. --lubrication (instead of 1 and 2): the DEM step of the bedload case's bed
    (cases/bedload/DEM, bed/small.data, DEM-only: the analytic channel flow at Theta 0.3,
    dt 2e-5 s) with fix nearbed/lubrication (DEM/lubrication.include: step implicit at the
-   roughness 1e-3, step explicit at the time step's stable roughness) and without it, timed as
+   roughness 1e-3, step explicit at the time step's stable roughness, step implicit with the
+   shear film) and without it, timed as
    in 2: interleaved rounds, the ratio of Loop time and of loop CPU time within each round,
    their medians.
 
@@ -452,19 +453,25 @@ BEDLOAD_DEM = environment.REPO / "cases" / "bedload" / "DEM"
 BEDLOAD_VARS = ["-var", "coupled", "0", "-var", "tflow", "0", "-var", "dtdem", "2e-5"]
 
 
-STEPS_OF_THE_FILM = ("implicit", "explicit")
+# the film's settings timed: DEM/lubrication.include's variables before it is included
+FILM_VARIANTS = {
+    "implicit": "variable lub_step index implicit\n",
+    "explicit": "variable lub_step index explicit\n",
+    "shear": "variable lub_step index implicit\nvariable lub_shear index 1\n",
+}
+STEPS_OF_THE_FILM = tuple(FILM_VARIANTS)
 
 
 def lubrication_inputs(steps):
     """{name: input}: the case's DEM-only set-up (in.bedload runs 0 steps), then `steps` steps
-    with DEM/lubrication.include (its implicit step at the roughness 1e-3, and its explicit step
-    at the roughness the time step keeps stable) and without, and the set-up alone (its CPU time
-    is taken off)."""
+    with DEM/lubrication.include (its implicit step at the roughness 1e-3, its explicit step at
+    the roughness the time step keeps stable, and the implicit step with the shear film) and
+    without, and the set-up alone (its CPU time is taken off)."""
     setup = "include in.bedload\n"
     timed = "thermo_style custom step atoms ke\nthermo %d\nrun %d\n" % (steps, steps)
-    film = {step: f"variable lub_step index {step}\ninclude lubrication.include\n"
-            for step in STEPS_OF_THE_FILM}
-    inputs = {step: setup + film[step] + timed for step in STEPS_OF_THE_FILM}
+    film = {name: variables + "include lubrication.include\n"
+            for name, variables in FILM_VARIANTS.items()}
+    inputs = {name: setup + film[name] + timed for name in STEPS_OF_THE_FILM}
     inputs["without"] = setup + timed
     inputs["setup"] = setup + film["implicit"]
     return inputs
@@ -498,7 +505,8 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
     setup_text, cpu_setup = run("setup")
     rows = {name: [] for name in names}
     say(f"bedload DEM: {repeats} rounds of fix nearbed/lubrication (step implicit, step "
-        f"explicit) and without it, {steps} steps each, {nprocs} rank(s)")
+        f"explicit, step implicit with shear yes) and without it, {steps} steps each, "
+        f"{nprocs} rank(s)")
     for k in range(repeats):
         for name in names:
             text, cpu = run(name)
@@ -517,7 +525,8 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
         loop = statistics.median(w["loop"] / o["loop"] for w, o in pairs)
         cpu = statistics.median(w["cpu"] / o["cpu"] for w, o in pairs)
         say(settings[step])
-        say(f"DEM step with fix nearbed/lubrication step {step} / without "
+        label = "step implicit shear yes" if step == "shear" else f"step {step}"
+        say(f"DEM step with fix nearbed/lubrication {label} / without "
             f"({rows[step][0]['atoms']} grains, median of {repeats} rounds): Loop time "
             f"{loop:.3f}, loop CPU {cpu:.3f}")
     return 0

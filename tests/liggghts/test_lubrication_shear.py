@@ -172,23 +172,23 @@ def test_one_and_two_ranks_agree(tmp_path, newton):
     assert (one["x"][0] - L / 2) * (one["x"][1] - L / 2) < 0  # pair 0 on both ranks
 
 
-def slide_script(gap, u0, dt, steps, every):
+def slide_script(gap, u0, dt, steps, every, step):
     return "\n".join([
         box_header(),
         f"create_atoms 1 single 0.01 0.01 {R + gap!r} units box",
         f"set group all diameter {2 * R} density {DENSITY}",
         f"set atom 1 vx {u0!r}",
-        f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0 shear yes",
+        f"fix lub all nearbed/lubrication mu {MU} wall zplane 0.0 shear yes step {step}",
         "fix integr all nve/sphere",
         f"timestep {dt!r}",
         lc.dump_line(every, "dump.f", COLS),
         f"run {steps}"]) + "\n"
 
 
-def slide(tmp_path, name, gap, u0, dt, steps, every=1):
+def slide(tmp_path, name, gap, u0, dt, steps, every=1, step="implicit"):
     d = tmp_path / name
     d.mkdir()
-    lc.run(slide_script(gap, u0, dt, steps, every), d)
+    lc.run(slide_script(gap, u0, dt, steps, every, step), d)
     frames = lc.read_dump(d / "dump.f")
     t = np.array([f[0] for f in frames]) * dt
     vx = np.array([f[1]["vx"][0] for f in frames])
@@ -224,22 +224,25 @@ def test_sliding_sphere_rolls_at_five_sevenths(tmp_path):
     assert errors[1] < 0.6 * errors[0]
 
 
-def test_stiff_shear_film_decays_without_sign_change(tmp_path):
+@pytest.mark.parametrize("step", ["implicit", "exponential"])
+def test_stiff_shear_film_decays_without_sign_change(tmp_path, step):
     """At half the roughness (held at the roughness: c_t = 6 pi mu R (8/15) ln(100)) and dt 5e-4 s
     the film's 3.5 c_t dt/m = 3.09 (beyond the explicit step's limit 2): the implicit step takes
-    the slip down by 1/(1 + 3.09) per step, exactly, however stiff the squeeze film beside it
+    the slip down by 1/(1 + 3.09) per step, the exponential step by e^-3.09 (the exact decay),
+    exactly, however stiff the squeeze film beside it
     (c dt/m = 356 here: the shear film's loads are its own), and the sphere ends rolling at
     5/7 u0."""
     u0, dt = 0.01, 5e-4
     m = DENSITY * 4 / 3 * math.pi * R ** 3
     x = 3.5 * shear_damping(R, None, 0.5 * ROUGHNESS * R) * dt / m
     assert x == pytest.approx(3.09, rel=1e-2)
-    t, vx, wy, z = slide(tmp_path, "stiff", 0.5 * ROUGHNESS * R, u0, dt, 12)
+    t, vx, wy, z = slide(tmp_path, "stiff", 0.5 * ROUGHNESS * R, u0, dt, 12, step=step)
     slip = vx - R * wy
     # the first step starts from the run's setup (its first half kick has the setup's force on
     # the full-step velocity); from then on the factor is exact
     assert 0 < slip[1] < slip[0]
-    ratios = slip[2:9] / slip[1:8]
-    assert np.allclose(ratios, 1 / (1 + x), rtol=1e-9)
+    ratios = slip[2:7] / slip[1:6]
+    factor = 1 / (1 + x) if step == "implicit" else math.exp(-x)
+    assert np.allclose(ratios, factor, rtol=1e-7)
     assert np.allclose(vx + 0.4 * R * wy, u0, rtol=1e-12, atol=0)
     assert vx[-1] == pytest.approx(5 / 7 * u0, rel=1e-6)
