@@ -77,6 +77,8 @@ VARIANTS = {
                           "the squeeze film and the shear film beside it (the tangential "
                           "resistance on the grains' relative surface velocity, Jeffrey & "
                           "Onishi 1984, with its torques), implicit step"),
+    "lubrication-shear-standard": (["-lubrication", "1", "-lubshear", "1", "-model", "standard"],
+                                   "the squeeze and shear films and the free sphere's drag"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),
