@@ -469,3 +469,23 @@ TEST(LubricationLaw, SqueezeAndShearFilmsTogetherAreStable)
   EXPECT_LT(run(true, true, 300), 1.0);
   EXPECT_GT(capped, 0);
 }
+
+// The fix applies a film as F = -(on_velocity v + on_acceleration dt a): the implicit and the
+// exponential coefficients give the forces of implicit_force and exponential_force (whose
+// steps the tests above check), to round-off.
+TEST(LubricationLaw, StepCoefficientsGiveTheStepsForces)
+{
+  const double dt = 2e-5, c = 0.7;
+  for (double v : {-0.01, 0.0, 0.003})
+    for (double a : {-0.5, 0.0, 2.0})
+      for (double li : {0.0, 0.3, 14.0}) {
+        const double lj = 0.5 * li;
+        const film::StepCoefficients im = film::implicit_coefficients(c, li, lj);
+        const film::StepCoefficients ex = film::exponential_coefficients(c, li, lj);
+        const double scale = c * (std::fabs(v) + std::fabs(dt * a)) + 1e-300;
+        EXPECT_NEAR(-(im.on_velocity * v + im.on_acceleration * dt * a),
+                    film::implicit_force(c, v, dt, a, li, lj), 1e-15 * scale);
+        EXPECT_NEAR(-(ex.on_velocity * v + ex.on_acceleration * dt * a),
+                    film::exponential_force(c, v, dt, a, li, lj), 1e-15 * scale);
+      }
+}
