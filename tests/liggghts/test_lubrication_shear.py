@@ -16,13 +16,13 @@ squeeze film's cut-off and roughness (doc/fix_nearbed_lubrication.txt):
   factor: no sign change however stiff.
 """
 import math
-import re
 
 import numpy as np
 import pytest
 
 import liggghts_case as lc
-from test_lubrication import CUTOFF, DENSITY, L, MU, R, ROUGHNESS, box_header, film_damping
+from test_lubrication import (CUTOFF, DENSITY, L, MU, R, ROUGHNESS, box_header, film_damping,
+                              run_and_read)
 
 COLS = ["id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "radius",
         "fx", "fy", "fz", "tqx", "tqy", "tqz"]
@@ -95,11 +95,7 @@ def held_script(processors="* * *", newton="off"):
 
 
 def run_held(workdir, nprocs=1, **kw):
-    workdir.mkdir(exist_ok=True)
-    out = lc.run(held_script(**kw), workdir, nprocs=nprocs)
-    frame = lc.read_dump(workdir / "dump.f")[-1][1]
-    m = re.search(r"^films (\S+) (\S+) (\S+)$", out.stdout, re.M)
-    return frame, tuple(float(g) for g in m.groups())
+    return run_and_read(held_script(**kw), workdir, nprocs)
 
 
 def surface_velocity(v1, w1, r1, v2, w2, r2, n):
