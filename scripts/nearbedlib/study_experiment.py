@@ -79,6 +79,10 @@ VARIANTS = {
                           "Onishi 1984, with its torques), implicit step"),
     "lubrication-shear-standard": (["-lubrication", "1", "-lubshear", "1", "-model", "standard"],
                                    "the squeeze and shear films and the free sphere's drag"),
+    "lubrication-shear-friction-static": (["-lubrication", "1", "-lubshear", "1", "-friction",
+                                           "0.8"],
+                                          "the squeeze and shear films with the contact "
+                                          "friction 0.8 (the references' static coefficient)"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),
