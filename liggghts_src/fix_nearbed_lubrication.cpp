@@ -324,11 +324,12 @@ void FixNearbedLubrication::find_pair_films()
       const double radsum = radius[i] + radius[j];
       const double r_eff = radius[i] * radius[j] / radsum;
       const double reach = radsum + film_.cutoff * r_eff;
-      if (rsq >= reach * reach) continue;
+      // beyond the cut-off, or overlapping (the contact acts alone): most pairs of a packed bed
+      if (rsq >= reach * reach || rsq < radsum * radsum) continue;
       const double r = sqrt(rsq);
       const double gap = r - radsum;
       const double c = film::damping(mu_, r_eff, gap, film_);
-      if (c == 0.0) continue;  // an overlap: the contact acts alone
+      if (c == 0.0) continue;  // an overlap the rounding of r let through
       const double ct = film_.shear ? film::shear_damping(mu_, r_eff, film::shear_shape(radius[i],
                                                           radius[j]), gap, film_) : 0.0;
       pair_films_.push_back(PairFilm{i, j, c, ct, {dx / r, dy / r, dz / r}});
