@@ -8,6 +8,9 @@ squeeze film's cut-off and roughness (doc/fix_nearbed_lubrication.txt):
   -c_t v_t on the relative surface velocity v_t = tangential part of v1 - v2 - (R1 w1 + R2 w2) x n
   and the torques (-R1 n) x F_t, (-R2 n) x (-F_t); a sphere over the wall alike; the fix's power
   c v_n^2 + c_t |v_t|^2; the same on 1 and 2 ranks, newton off and on;
+- a row of integrated spheres across the processor boundary sliding and spinning: the implicit
+  and exponential steps' shear coefficients c_t/(1 + Dt_i + Dt_j) from the shear loads, capped
+  at the squeeze film's over 3.5, on 1 and 2 ranks, newton off and on;
 - a sphere sliding without spin at a fixed gap over the wall: the film turns the slide into
   rolling, m v + (I/R) w conserved (to round-off: the film's torque is -R times its force), so
   that the sphere ends rolling at 5/7 of its speed; its surface velocity decays as
@@ -21,8 +24,8 @@ import numpy as np
 import pytest
 
 import liggghts_case as lc
-from test_lubrication import (CUTOFF, DENSITY, L, MU, R, ROUGHNESS, box_header, film_damping,
-                              run_and_read)
+from test_lubrication import (CUTOFF, DENSITY, L, MU, R, ROUGHNESS, ROW_DT, ROW_GAPS, ROW_VX,
+                              box_header, film_damping, row_positions, run_and_read)
 
 COLS = ["id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "radius",
         "fx", "fy", "fz", "tqx", "tqy", "tqz"]
@@ -242,3 +245,71 @@ def test_stiff_shear_film_decays_without_sign_change(tmp_path, step):
     assert np.allclose(ratios, factor, rtol=1e-7)
     assert np.allclose(vx + 0.4 * R * wy, u0, rtol=1e-12, atol=0)
     assert vx[-1] == pytest.approx(5 / 7 * u0, rel=1e-6)
+
+
+# The row of test_lubrication.py (8 spheres along x across x = L/2, the processor boundary of 2
+# ranks, gaps between the roughness and the cut-off), sliding past each other along y and
+# spinning about z: the shear films' implicit step through the loads of both kinds and their
+# communication
+ROW_VY = [2e-4, -1e-4, 0.5e-4, 3e-4, -2e-4, 0.0, 1e-4, -0.5e-4]
+ROW_WZ = [0.1, 0.0, -0.3, 0.2, 0.0, 0.05, -0.1, 0.0]
+
+
+def row_script(processors, newton, step):
+    lines = [box_header(processors, newton)]
+    for x in row_positions():
+        lines.append(f"create_atoms 1 single {x!r} 0.01 0.01 units box")
+    lines.append(f"set group all diameter {2 * R!r} density {DENSITY}")
+    for i, (vx, vy, wz) in enumerate(zip(ROW_VX, ROW_VY, ROW_WZ), start=1):
+        lines.append(f"set atom {i} vx {vx!r} vy {vy!r} omegaz {wz!r}")
+    lines += [f"fix lub all nearbed/lubrication mu {MU} step {step} shear yes",
+              "fix integr all nve/sphere", f"timestep {ROW_DT!r}",
+              lc.dump_line(1, "dump.f", COLS), "run 0"]
+    return "\n".join(lines) + "\n"
+
+
+def row_shear_expected(step):
+    """fy and torque z of the row at its start: film k between spheres k and k+1 (the unit
+    normal from k+1 to k is -x) with the squeeze coefficient c/(1 + D_k + D_k+1) and the shear
+    one c_t/(1 + Dt_k + Dt_k+1) (exponential: c phi(x)), capped at the squeeze one over 3.5;
+    D = (dt/m) sum of c, Dt = (dt/m) sum of 3.5 c_t (about 0.1 here: the loads show at 1e-9;
+    the film at 0.05 R_eff reaches the cap)."""
+    m = DENSITY * 4 / 3 * math.pi * R ** 3
+    c = [film_damping(R / 2, eps * R / 2) for eps in ROW_GAPS]
+    ct = [shear_damping(R, R, eps * R / 2) for eps in ROW_GAPS]
+    load, shear_load = [0.0] * len(ROW_VX), [0.0] * len(ROW_VX)
+    for k in range(len(c)):
+        for a in (k, k + 1):
+            load[a] += c[k] * ROW_DT / m
+            shear_load[a] += 3.5 * ct[k] * ROW_DT / m
+
+    def coefficient(value, x):
+        return value / (1 + x) if step == "implicit" else value * -math.expm1(-x) / x
+    fy, tz = np.zeros(len(ROW_VX)), np.zeros(len(ROW_VX))
+    for k in range(len(c)):
+        squeeze = coefficient(c[k], load[k] + load[k + 1])
+        shear = min(coefficient(ct[k], shear_load[k] + shear_load[k + 1]), squeeze / 3.5)
+        # sphere k (at smaller x) against k+1: n = -x from k+1 to k, v_t,y = vy_k - vy_k+1 -
+        # (R wz_k + R wz_k+1) (z x (-x))_y = vy_k - vy_k+1 + R (wz_k + wz_k+1)
+        v_t = ROW_VY[k] - ROW_VY[k + 1] + R * (ROW_WZ[k] + ROW_WZ[k + 1])
+        f = -shear * v_t
+        fy[k] += f
+        fy[k + 1] -= f
+        # torque (-R n) x F on k: (R x) x (f y) = R f z; on k+1 (R n) x (-F) = (-R x) x (-f y)
+        tz[k] += R * f
+        tz[k + 1] += R * f
+    return fy, tz
+
+
+@pytest.mark.parametrize("nprocs,newton,step", [(1, "off", "implicit"), (2, "off", "implicit"),
+                                                (2, "on", "implicit"), (2, "on", "exponential")])
+def test_implicit_shear_films_of_a_row(tmp_path, nprocs, newton, step):
+    lc.run(row_script("2 1 1" if nprocs == 2 else "1 1 1", newton, step), tmp_path,
+           nprocs=nprocs)
+    frame = lc.read_dump(tmp_path / "dump.f")[-1][1]
+    fy, tz = row_shear_expected(step)
+    assert np.allclose(frame["fy"], fy, rtol=1e-9, atol=1e-12 * np.abs(fy).max())
+    assert np.allclose(frame["tqz"], tz, rtol=1e-9, atol=1e-12 * np.abs(tz).max())
+    assert np.all(np.asarray(frame["tqx"]) == 0) and np.all(np.asarray(frame["tqy"]) == 0)
+    x = np.asarray(frame["x"])
+    assert np.any(x < L / 2) and np.any(x > L / 2)
