@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    nearbed: the normal squeeze-film (lubrication) force between two spheres, or a sphere and a
-   plane wall, in a viscous fluid.
+   plane wall, in a viscous fluid, and the tangential shear film beside it.
 
    The leading-order term of the normal resistance as the gap h closes (Cox & Brenner 1967,
    Chem. Eng. Sci. 22:1753; Brenner 1961 for the sphere and the wall),
@@ -221,9 +221,10 @@ inline StepCoefficients exponential_coefficients(double c, double load_i, double
 //  shear film is then backward Euler, or exact, of its surface velocity's decay, whatever the
 //  squeeze film beside it does), and its coefficients are capped at those of the pair's squeeze
 //  film over kShearMobility. Why the cap keeps the step stable: a pair's dissipation
-//  c_n (dv . n)^2 + c_t |v_t|^2 is at most 2 max(c_n, 3.5 c_t) over the pair of (m |v|^2 + I |w|^2)/m
-//  of each sphere ((|v_i| + R_i |w_i|)^2 <= (3.5/m_i)(m_i |v_i|^2 + I_i |w_i|^2)), so with
-//  3.5 c_t,step <= c_n,step the squeeze films' bound (implicit_damping) holds for both together.
+//  c_n (dv . n)^2 + c_t |v_t|^2 is at most 2 max(c_n, 3.5 c_t) times the sum over the pair of
+//  (m |v|^2 + I |w|^2)/m ((|v_i| + R_i |w_i|)^2 <= (3.5/m_i)(m_i |v_i|^2 + I_i |w_i|^2)), so
+//  with 3.5 c_t,step <= c_n,step the squeeze films' bound (implicit_damping) holds for both
+//  together.
 //  A lone film never reaches the cap where c_n >= 3.5 c_t, which holds at every gap for cut-offs
 //  up to 0.53 R_eff (c_n / (3.5 c_t) falls with the gap to 1/(3.5 shape cutoff) at the cut-off);
 //  it binds for the weak films of a particle whose other films are stiff.
