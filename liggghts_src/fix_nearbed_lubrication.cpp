@@ -422,6 +422,30 @@ film::StepCoefficients FixNearbedLubrication::step_coefficients(double c, double
   return {0.0, 0.0};
 }
 
+//- The shear film's force ft on sphere i from sphere j (damping ct, unit normal n from j to i;
+//  v, w the spheres' velocities and spins, a their accelerations and angular accelerations of
+//  the other forces, 6 values each), by the fix's step with the shear loads, capped at the
+//  pair's squeeze film; returns its power on the relative surface velocity, -ft . v_t.
+double FixNearbedLubrication::shear_force(const double *v_i, const double *w_i,
+                                          const double *a_i, double r_i, const double *v_j,
+                                          const double *w_j, const double *a_j, double r_j,
+                                          const double n[3], double ct, double load_i,
+                                          double load_j, film::StepCoefficients squeeze,
+                                          double dt, double ft[3]) const
+{
+  double v_t[3], a_t[3];
+  film::tangential_surface_velocity(v_i, w_i, r_i, v_j, w_j, r_j, n, v_t);
+  film::tangential_surface_velocity(a_i, a_i + 3, r_i, a_j, a_j + 3, r_j, n, a_t);
+  const film::StepCoefficients shear =
+      film::capped_shear_coefficients(step_coefficients(ct, load_i, load_j), squeeze);
+  double power = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    ft[d] = film::step_force(shear, v_t[d], dt, a_t[d]);
+    power -= ft[d] * v_t[d];
+  }
+  return power;
+}
+
 //- The forces (and with the shear film the torques) of the films by the fix's step, the counts
 //  and the power of the film forces on the pairs' relative velocities.
 void FixNearbedLubrication::apply_films()
@@ -445,27 +469,20 @@ void FixNearbedLubrication::apply_films()
     const double a_n = (a_i[0] - a_j[0]) * p.n[0] + (a_i[1] - a_j[1]) * p.n[1]
                        + (a_i[2] - a_j[2]) * p.n[2];
     const film::StepCoefficients squeeze = step_coefficients(p.c, load_of(i), load_of(j));
-    const double fn = -(squeeze.on_velocity * v_n + squeeze.on_acceleration * dt * a_n);
+    const double fn = film::step_force(squeeze, v_n, dt, a_n);
     double force_i[3] = {fn * p.n[0], fn * p.n[1], fn * p.n[2]};
     double torque_i[3] = {0.0, 0.0, 0.0}, torque_j[3] = {0.0, 0.0, 0.0};
     const double share = (j < nlocal || newton) ? 1.0 : 0.5;
     local_[POWER] += share * film::film_power(fn, v_n);
     if (p.ct > 0.0) {
-      double v_t[3], a_t[3], ft[3];
-      film::tangential_surface_velocity(v[i], omega[i], radius[i], v[j], omega[j], radius[j],
-                                        p.n, v_t);
-      film::tangential_surface_velocity(a_i, a_i + 3, radius[i], a_j, a_j + 3, radius[j], p.n,
-                                        a_t);
-      const film::StepCoefficients shear = film::capped_shear_coefficients(
-          step_coefficients(p.ct, shear_load_of(i), shear_load_of(j)), squeeze);
-      for (int d = 0; d < 3; ++d) {
-        ft[d] = -(shear.on_velocity * v_t[d] + shear.on_acceleration * dt * a_t[d]);
-        force_i[d] += ft[d];
-      }
+      double ft[3];
+      local_[POWER] += share * shear_force(v[i], omega[i], a_i, radius[i], v[j], omega[j], a_j,
+                                           radius[j], p.n, p.ct, shear_load_of(i),
+                                           shear_load_of(j), squeeze, dt, ft);
+      for (int d = 0; d < 3; ++d) force_i[d] += ft[d];
       // the surface points: x_i - R_i n takes ft, x_j + R_j n takes -ft
       film::surface_torque(radius[i], p.n, ft, torque_i);
       film::surface_torque(radius[j], p.n, ft, torque_j);
-      local_[POWER] -= share * (ft[0] * v_t[0] + ft[1] * v_t[1] + ft[2] * v_t[2]);
     }
     for (int d = 0; d < 3; ++d) f[i][d] += force_i[d];
     if (torque) for (int d = 0; d < 3; ++d) torque[i][d] += torque_i[d];
@@ -484,25 +501,21 @@ void FixNearbedLubrication::apply_films()
     const double v_n = w.side * v[i][2];
     const double a_n = w.side * a_i[2];
     const film::StepCoefficients squeeze = step_coefficients(w.c, load_of(i), 0.0);
-    const double fn = -(squeeze.on_velocity * v_n + squeeze.on_acceleration * dt * a_n);
+    const double fn = film::step_force(squeeze, v_n, dt, a_n);
     f[i][2] += w.side * fn;
     local_[WALL_FILMS] += 1.0;
     local_[POWER] += film::film_power(fn, v_n);
     if (w.ct > 0.0) {
+      // the wall: at rest, its surface point at the sphere's (radius 0)
       const double n[3] = {0.0, 0.0, w.side};
-      double v_t[3], a_t[3], ft[3], tq[3];
-      film::tangential_surface_velocity(v[i], omega[i], radius[i], at_rest, at_rest, 0.0, n, v_t);
-      film::tangential_surface_velocity(a_i, a_i + 3, radius[i], at_rest, at_rest, 0.0, n, a_t);
-      const film::StepCoefficients shear = film::capped_shear_coefficients(
-          step_coefficients(w.ct, shear_load_of(i), 0.0), squeeze);
-      for (int d = 0; d < 3; ++d)
-        ft[d] = -(shear.on_velocity * v_t[d] + shear.on_acceleration * dt * a_t[d]);
+      double ft[3], tq[3];
+      local_[POWER] += shear_force(v[i], omega[i], a_i, radius[i], at_rest, at_rest, at_rest, 0.0,
+                                   n, w.ct, shear_load_of(i), 0.0, squeeze, dt, ft);
       film::surface_torque(radius[i], n, ft, tq);
       for (int d = 0; d < 3; ++d) {
         f[i][d] += ft[d];
         torque[i][d] += tq[d];
       }
-      local_[POWER] -= ft[0] * v_t[0] + ft[1] * v_t[1] + ft[2] * v_t[2];
     }
   }
 

@@ -106,6 +106,11 @@ class FixNearbedLubrication : public Fix {
   void apply_films();
   nearbed::lubrication::StepCoefficients step_coefficients(double c, double load_i,
                                                            double load_j) const;
+  double shear_force(const double *v_i, const double *w_i, const double *a_i, double r_i,
+                     const double *v_j, const double *w_j, const double *a_j, double r_j,
+                     const double n[3], double ct, double load_i, double load_j,
+                     nearbed::lubrication::StepCoefficients squeeze, double dt,
+                     double ft[3]) const;
   double load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[2*i]; }
   double shear_load_of(int i) const { return step_ == EXPLICIT ? 0.0 : load_[2*i+1]; }
 };

@@ -205,6 +205,13 @@ inline double exponential_force(double c, double v_n, double dt, double a_n, dou
 //  dt a): the implicit step's c_step and c_step, the exponential step's c phi(x) and c psi(x).
 struct StepCoefficients { double on_velocity, on_acceleration; };
 
+//- The force of such coefficients on a relative velocity v (normal, or one component of the
+//  tangential one) with the other forces' acceleration a: -(on_velocity v + on_acceleration dt a).
+inline double step_force(StepCoefficients co, double v, double dt, double a)
+{
+  return -(co.on_velocity * v + co.on_acceleration * dt * a);
+}
+
 inline StepCoefficients implicit_coefficients(double c, double load_i, double load_j)
 {
   const double c_step = implicit_damping(c, load_i, load_j);

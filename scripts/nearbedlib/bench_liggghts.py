@@ -459,7 +459,6 @@ FILM_VARIANTS = {
     "explicit": "variable lub_step index explicit\n",
     "shear": "variable lub_step index implicit\nvariable lub_shear index 1\n",
 }
-STEPS_OF_THE_FILM = tuple(FILM_VARIANTS)
 
 
 def lubrication_inputs(steps):
@@ -471,7 +470,7 @@ def lubrication_inputs(steps):
     timed = "thermo_style custom step atoms ke\nthermo %d\nrun %d\n" % (steps, steps)
     film = {name: variables + "include lubrication.include\n"
             for name, variables in FILM_VARIANTS.items()}
-    inputs = {name: setup + film[name] + timed for name in STEPS_OF_THE_FILM}
+    inputs = {name: setup + film[name] + timed for name in FILM_VARIANTS}
     inputs["without"] = setup + timed
     inputs["setup"] = setup + film["implicit"]
     return inputs
@@ -500,7 +499,7 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
         cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
         return text, cpu
 
-    names = STEPS_OF_THE_FILM + ("without",)
+    names = tuple(FILM_VARIANTS) + ("without",)
     settings = {}
     setup_text, cpu_setup = run("setup")
     rows = {name: [] for name in names}
@@ -510,7 +509,7 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
     for k in range(repeats):
         for name in names:
             text, cpu = run(name)
-            if name in STEPS_OF_THE_FILM:
+            if name in FILM_VARIANTS:
                 found = re.search(r"^lubrication: .*$", text, re.M)
                 settings[name] = found.group(0) if found else ""
             last = parse_runs(text)[-1]
@@ -520,7 +519,7 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
             say(f"  round {k + 1} {name:8s}: Loop time {last['loop']:.3f} s "
                 f"({1e6 * last['loop'] / steps:.1f} us/step), loop CPU {cpu - cpu_setup:.3f} s, "
                 f"{last['builds']} neighbour builds")
-    for step in STEPS_OF_THE_FILM:
+    for step in FILM_VARIANTS:
         pairs = list(zip(rows[step], rows["without"]))
         loop = statistics.median(w["loop"] / o["loop"] for w, o in pairs)
         cpu = statistics.median(w["cpu"] / o["cpu"] for w, o in pairs)
