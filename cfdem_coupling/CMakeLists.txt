@@ -138,6 +138,7 @@ set(NEARBED_COUPLING_SOURCES
   "${_coupling}/voidFractionModels/centre/centreVoidFraction.C"
   "${_coupling}/voidFractionModels/divided/dividedVoidFraction.C"
   "${_coupling}/voidFractionModels/solidVolume/solidVolume.C"
+  "${_coupling}/voidFractionModels/solidVolume/particleShares.C"
   "${_coupling}/particleFilter/particleFilter.C"
   "${_coupling}/particleInputs/fluidVelocity.C"
   "${_coupling}/particleInputs/particleVoidFraction.C"

@@ -12,6 +12,7 @@ from the same minutes of a shared machine.
     /usr/bin/python3 scripts/nearbed bench step-cost --couple 8 --variants default every_step
     /usr/bin/python3 scripts/nearbed bench step-cost --variants default noPredictor --rounds 3
     /usr/bin/python3 scripts/nearbed bench step-cost --couple 25 --variants default filter2
+    /usr/bin/python3 scripts/nearbed bench step-cost --couple 25 8 --variants default shares
 
 docs/bench_cost.md, "The fluid step at short fluid steps".
 """
@@ -47,9 +48,11 @@ VARIANTS = {
                "solver GAMG; smoother GaussSeidel;")],
     # the particle filter of 2 D along x and y (Allrun -filter 2)
     "filter2": [],
+    # the grains read through their shares, each share's drag at its cell's velocity
+    "shares": [],
 }
 # variant -> Allrun options beside -np, -end, -couple
-ALLRUN_OPTIONS = {"filter2": ["-filter", "2"]}
+ALLRUN_OPTIONS = {"filter2": ["-filter", "2"], "shares": ["-interp", "shares"]}
 
 
 def edit(case, name, pattern, repl):

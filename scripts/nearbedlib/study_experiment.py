@@ -102,6 +102,10 @@ VARIANTS = {
                                   "ledger's other rows ran at relTol 0.01)"),
     "converged-np2": (["-prel", "0", "-np", "2"], "the converged corrector on 2 ranks: the "
                                                   "check of the answer against the ranks"),
+    "shares": (["-prel", "0", "-interp", "shares"],
+               "the grains read the fluid through their volume's shares, each share's drag "
+               "given at its own cell's velocity (what a grain reads is what it gives; the "
+               "converged corrector)"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),

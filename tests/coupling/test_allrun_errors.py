@@ -37,7 +37,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] [-lubcutoff C] "
          "[-lubstep implicit|explicit|exponential] [-lubshear 0|1] [-friction MU] "
-         "[-bedlevel PHI] [-selfinduced none|stokeslet] [-prel R] [-hold 0|1] [-only bed]")
+         "[-bedlevel PHI] [-selfinduced none|stokeslet] [-interp cell|cellPoint|shares] [-prel R] "
+         "[-hold 0|1] [-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
 # the fluid Courant limit of the coupling (kFluidCourantLimit in liggghts_src/nearbed_exchange.h)
 COURANT_LIMIT = 1
@@ -103,6 +104,8 @@ BAD_OPTIONS = [
     ("-selfinduced", "stokes", "none or stokeslet (the grains' own disturbance taken out of the "
                                "velocity they read: docs/coupling.md, \"The particle's own "
                                "disturbance\")"),
+    ("-interp", "linear", "cell, cellPoint or shares (how the grains read the fluid: "
+                          "docs/coupling.md, \"Interpolation to the particles\")"),
     ("-hold", "yes", "0 (the grains move) or 1 (the grains held where the bed puts them, their "
                      "drag still computed)"),
     ("-prel", "1", PREL),

@@ -1,7 +1,10 @@
 """Conservation of the two-way coupling: over a run the fluid receives exactly minus the drag
 impulse the particles received in the DEM (the last step's open part of the implicit split
 aside), and the solid volume in the void-fraction field is the particles' volume, every
-coupling step, for both void-fraction models and across processor boundaries.
+coupling step, for both void-fraction models and across processor boundaries; with
+`interpolation shares` too, where each share of a particle's drag is given at its own cell's
+velocity (the particle read the mean of its shares: the moved drag sums to zero only if what it
+read, in this rank's cells and in the other's, is what it gave).
 
 Reference: the definitions themselves (momentum and volume balances of the coupling scheme,
 docs/coupling.md); checked to round-off, 1e-12 relative.
@@ -28,14 +31,15 @@ def positions(seed=3, n=24):
     return pts
 
 
-def coupled(tmp_path, name, model, nprocs, cfd=(1, 1, 1), dem="", end=0.02):
+def coupled(tmp_path, name, model, nprocs, cfd=(1, 1, 1), dem="", end=0.02,
+            interpolation="cellPoint"):
     pts = positions()
     body = cc.particle_lines(pts, D, RHO_P)
     body += "\ndump d all custom 100 dump.particles id x y z vx vy vz\ndump_modify d sort id"
     body += '\ndump_modify d format "%d %.17g %.17g %.17g %.17g %.17g %.17g"'
     if dem:
         body = dem + "\n" + body
-    coupling = {"voidFraction": model}
+    coupling = {"voidFraction": model, "interpolation": interpolation}
     if dem:
         coupling["demProcessors"] = "script"
     case = cc.make_case(tmp_path / name, box=BOX, cells=(4, 2, 4), nu=NU, end=end,
@@ -48,16 +52,20 @@ def coupled(tmp_path, name, model, nprocs, cfd=(1, 1, 1), dem="", end=0.02):
     return case, len(pts)
 
 
-@pytest.mark.parametrize("model,nprocs", [("centre", 1), ("divided", 1), ("divided", 2)])
-def test_momentum_and_volume_balance(tmp_path, model, nprocs):
-    case, n = coupled(tmp_path, f"{model}{nprocs}", model, nprocs, cfd=(nprocs, 1, 1))
+@pytest.mark.parametrize("model,nprocs,interpolation",
+                         [("centre", 1, "cellPoint"), ("divided", 1, "cellPoint"),
+                          ("divided", 2, "cellPoint"), ("divided", 1, "shares"),
+                          ("divided", 2, "shares")])
+def test_momentum_and_volume_balance(tmp_path, model, nprocs, interpolation):
+    case, n = coupled(tmp_path, f"{model}{nprocs}{interpolation}", model, nprocs,
+                      cfd=(nprocs, 1, 1), interpolation=interpolation)
     rec = cc.read_record(case)
     impulse, fluid, open_ = cc.momentum_vectors(rec)
     scale = np.abs(impulse).max()
     assert scale > 0
     # every step: fluid = -impulse + open part, to round-off
     closure = np.abs(fluid + impulse - open_).max() / scale
-    print(f"{model} np {nprocs}: momentum closes to {closure:.2e}, open part "
+    print(f"{model} {interpolation} np {nprocs}: momentum closes to {closure:.2e}, open part "
           f"{np.abs(open_[-1]).max() / scale:.2e} of the impulse, volume error "
           f"{rec['volume_error'].max():.2e}")
     assert closure < 1e-12
@@ -74,13 +82,17 @@ def test_momentum_and_volume_balance(tmp_path, model, nprocs):
     assert eps.min() < 1      # the particles are there
 
 
-def test_decompositions_agree(tmp_path):
+@pytest.mark.parametrize("interpolation", ["cellPoint", "shares"])
+def test_decompositions_agree(tmp_path, interpolation):
     """np 1; np 2 with the DEM's sub-domains the CFD's (x split); np 2 with the CFD split across
     the depth and the DEM along y: the particles end where the serial run puts them (round-off
-    grows through the coupled steps; the bound is 1e-12 of the distance they moved)."""
-    ref, _ = coupled(tmp_path, "np1", "divided", 1)
-    same, _ = coupled(tmp_path, "np2x", "divided", 2, cfd=(2, 1, 1))
-    other, _ = coupled(tmp_path, "np2zy", "divided", 2, cfd=(1, 1, 2), dem="processors 1 2 1")
+    grows through the coupled steps; the bound is 1e-12 of the distance they moved). With
+    shares, the particles astride the processor faces read their parts on the other rank."""
+    run = dict(interpolation=interpolation)
+    ref, _ = coupled(tmp_path, "np1", "divided", 1, **run)
+    same, _ = coupled(tmp_path, "np2x", "divided", 2, cfd=(2, 1, 1), **run)
+    other, _ = coupled(tmp_path, "np2zy", "divided", 2, cfd=(1, 1, 2), dem="processors 1 2 1",
+                       **run)
     _, a = cc.last_frame(ref)
     moved = np.abs(a["z"] - np.array([p[2] for p in positions()])).max()
     assert moved > 1e-5

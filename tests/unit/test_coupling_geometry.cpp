@@ -14,6 +14,10 @@
 //    filter of totals (what a particle gives and what it reads go through one kernel), a linear
 //    profile between walls at its values kept exactly (the odd image at a no-slip wall), and no
 //    flux along z without filterHeight;
+//  - the shares (particleShares, interpolation shares) on that mesh: the deposit's shares kept
+//    give the deposit's cell totals again, and a field read with them weighs each particle as
+//    its give does (sum_p q_p u_p = sum_c T(q)_c U_c, through the filter too), so the drag moved
+//    to the cells' own velocities (solidVolume::ownCellDrag) sums to zero;
 //  - selfDisturbance (the disturbance a force given and read through a Gaussian makes at its
 //    centre): the unbounded Stokes self-mobility, isotropic against the closed form
 //    sqrt(2/pi)/(6 pi s) (Cortez 2001's blob) and anisotropic against the direct sum of the
@@ -35,6 +39,8 @@
 #include "particleLocator.H"
 #include "particleExchange.H"
 #include "particleFilter.H"
+#include "particleInterpolation.H"
+#include "solidVolume.H"
 #include "selfDisturbance.H"
 #include "fixedValueFvPatchFields.H"
 
@@ -298,6 +304,111 @@ TEST_F(Filter, WithoutFilterHeightNothingMovesAlongZ)
   Foam::scalarField total(Foam::sqr(z) * V);
   filter.filterTotals(total);
   EXPECT_LT(Foam::max(Foam::mag(total / V - Foam::sqr(z))), 1e-13 * 0.012 * 0.012);
+}
+
+TEST_F(Filter, WithoutWallValuesTheReadIsTheAdjointAtWallsToo)
+{
+  // a kernel that reaches the no-slip walls (filterHeight): the read with the walls' values
+  // (the odd image) is not the adjoint of the give there; without them (interpolation shares)
+  // it is
+  const Foam::scalarField& V = mesh_->V();
+  const Foam::scalarField s = random(4, 0.0, 1.0), u = random(5, -1.0, 1.0);
+  Foam::particleFilter filter(*mesh_, Foam::vector(1.5, 1.5, 1.5));
+  filter.scale(2e-3);
+  Foam::scalarField given(s * V);
+  filter.filterTotals(given);
+  const Foam::tmp<Foam::volScalarField> uf(field(u, true, 0.0));
+  const Foam::scalarField adjoint = filter.filtered(uf(), false)().primitiveField();
+  const Foam::scalarField odd = filter.filtered(uf())().primitiveField();
+  EXPECT_NEAR(Foam::sum(given * u), Foam::sum(V * s * adjoint), 1e-13 * Foam::sum(V));
+  EXPECT_GT(std::abs(Foam::sum(given * u) - Foam::sum(V * s * odd)), 1e-4 * Foam::sum(V))
+      << "the walls' values are felt";
+}
+
+TEST_F(Filter, WhatAParticleReadsWithItsSharesIsWhatItGives)
+{
+  const Foam::particleLocator locator(*mesh_);
+  Foam::particleExchange exchange(*mesh_, locator);
+  Foam::dictionary dict;
+  dict.add("voidFraction", Foam::word("divided"));
+  Foam::autoPtr<Foam::voidFractionModel> model =
+      Foam::voidFractionModel::New(dict, locator, exchange);
+
+  // spheres of 1 mm astride the cells' faces and at the walls (overlapping them, as a contact
+  // does), none astride the periodic faces (their wrap is the DEM's)
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> x(0.0006, 0.0094), y(0.0006, 0.0074), z(0.0004, 0.0116);
+  Foam::coupledParticles particles;
+  std::vector<double> q;
+  for (int i = 0; i < 60; ++i) {
+    const Foam::point at(x(gen), y(gen), z(gen));
+    particles.tag.append(i + 1);
+    particles.position.append(at);
+    particles.velocity.append(Foam::vector(0.1 * x(gen), 0.0, 0.0));
+    particles.radius.append(0.5e-3);
+    particles.origin.append(0);
+    particles.index.append(i);
+    particles.drag.append(Foam::vector(1e-6, 0.0, 0.0));
+    particles.dragCoeff.append(1e-5);
+    particles.mass.append(1e-6);
+    particles.cell.append(locator.findCell(at, -1));
+    ASSERT_GE(particles.cell.last(), 0) << str(at);
+    q.push_back(z(gen));
+  }
+  const Foam::UList<Foam::scalar> qs(q.data(), Foam::label(q.size()));
+
+  // a velocity held at zero on the walls
+  Foam::volVectorField U(Foam::IOobject("U", time_->timeName(), *mesh_), *mesh_,
+                         Foam::dimensionedVector(Foam::dimVelocity, Foam::Zero), "fixedValue");
+  {
+    const Foam::scalarField a = random(8, -1.0, 1.0), b = random(9, -1.0, 1.0);
+    forAll(U, c) U[c] = Foam::vector(a[c], b[c], a[c] * b[c]);
+    for (auto &pf : U.boundaryFieldRef())
+      if (!pf.coupled()) pf == Foam::vector::zero;
+  }
+
+  for (const Foam::vector widths : {Foam::vector::zero, Foam::vector(1.5, 1.5, 1.0)}) {
+    Foam::particleFilter filter(*mesh_, widths);
+    filter.scale(1e-3);
+    Foam::solidVolume solid(*mesh_, locator, model(), exchange, 0.01, filter, false);
+    solid.deposit(particles);
+    solid.filter(false);
+    const Foam::particleShares &shares = solid.shares();
+    ASSERT_EQ(shares.size(), particles.size());
+
+    // the shares kept give the deposit's cell totals again
+    Foam::scalarField volumes(particles.size());
+    forAll(volumes, i) volumes[i] = particles.volume(i);
+    Foam::scalarField again(mesh_->nCells());
+    shares.depositTotals(volumes, again);
+    filter.filterTotals(again);
+    EXPECT_LT(Foam::max(Foam::mag(again - solid.volume())), 1e-13 * Foam::max(solid.volume()));
+
+    // read: through the adjoint filter, then the shares
+    const Foam::particleInterpolation interp(*mesh_, "shares", shares);
+    const Foam::tmp<Foam::volVectorField> Uf(filter.filtered(U, false));
+    const Foam::vectorField support(interp.support(Uf()));
+    Foam::vector read = Foam::Zero;
+    Foam::scalar magRead = 0;
+    Foam::List<Foam::vector> ku(particles.size());
+    forAll(ku, i) {
+      const Foam::vector u = interp.interpolate(Uf(), support, particles, i);
+      read += q[i] * u;
+      magRead += q[i] * Foam::mag(u);
+      ku[i] = q[i] * u;
+    }
+    Foam::scalarField given(mesh_->nCells());
+    shares.depositTotals(qs, given);
+    filter.filterTotals(given);
+    const Foam::vector gave = Foam::sum(given * U.primitiveField());
+    EXPECT_LT(Foam::mag(read - gave), 1e-13 * magRead) << "widths " << str(widths);
+
+    // the drag moved to the cells' own velocities: zero in sum, not in every cell
+    solid.readTotals(qs, ku);
+    const Foam::vectorField moved(solid.ownCellDrag(U));
+    EXPECT_LT(Foam::mag(Foam::sum(moved)), 1e-13 * magRead);
+    EXPECT_GT(Foam::max(Foam::mag(moved)), 1e-3 * magRead / particles.size());
+  }
 }
 
 TEST(SelfMobility, IsotropicIsTheBlobsClosedForm)

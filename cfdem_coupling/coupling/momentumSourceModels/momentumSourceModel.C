@@ -85,7 +85,8 @@ void Foam::momentumSourceModel::set
     const scalarField& solidVolume,
     const vectorField& solidMomentum,
     const volVectorField& U,
-    const scalar deltaT
+    const scalar deltaT,
+    const tmp<vectorField>& moved
 )
 {
     const scalarField& V = Ksl_.mesh().V();
@@ -100,7 +101,8 @@ void Foam::momentumSourceModel::set
     forAll(Ksl, c)
     {
         Us[c] = solidVolume[c] > 0 ? solidMomentum[c]/solidVolume[c] : Zero;
-        const vector S = -drag[c]/(rhoFluid_*V[c]);
+        const vector F = moved.valid() ? drag[c] + moved()[c] : drag[c];
+        const vector S = -F/(rhoFluid_*V[c]);
         fe[c] = S - Ksl[c]*(Us[c] - Uassumed_[c]) + carry_[c]/deltaT;
         stepTarget_ -= drag[c]*deltaT;
     }

@@ -9,7 +9,8 @@ Description
     impulse the particles received in the DEM over the coupling interval.
 
     Per cell of volume V, with S = -(sum of the particles' mean drag over
-    the interval, shared like their volume)/(rho_f V) the source the fluid
+    the interval, shared like their volume, plus what interpolation shares
+    moves between a particle's cells)/(rho_f V) the source the fluid
     must receive, the solver takes Ksl (Us - U) + fExplicit, Ksl (Us - U)
     with -Ksl U implicit. The model sets
 
@@ -116,7 +117,9 @@ public:
 
     //- Set Ksl, Us, fExplicit from the particles' sums per cell: drag [N],
     //  drag coefficient [kg/s], solid volume [m^3] and solid volume times
-    //  velocity [m^4/s], with U the fluid velocity they were given
+    //  velocity [m^4/s], with U the fluid velocity they were given;
+    //  moved [N], if valid, is drag the fluid receives in a cell besides
+    //  the particles' (zero in sum: solidVolume::ownCellDrag)
     void set
     (
         const vectorField& drag,
@@ -124,7 +127,8 @@ public:
         const scalarField& solidVolume,
         const vectorField& solidMomentum,
         const volVectorField& U,
-        const scalar deltaT
+        const scalar deltaT,
+        const tmp<vectorField>& moved = tmp<vectorField>()
     );
 
     //- After the fluid step: the carry, and the running totals

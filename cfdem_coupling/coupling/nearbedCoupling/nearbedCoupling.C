@@ -361,13 +361,13 @@ void Foam::nearbedCoupling::selectInputs
 )
 {
     const word scheme(settings_.dict().getOrDefault<word>("interpolation", "cellPoint"));
-    if (scheme != "cell" && scheme != "cellPoint")
+    if (!particleInterpolation::schemes.found(scheme))
     {
         FatalIOErrorInFunction(settings_.dict())
-            << "entry 'interpolation': expected cell | cellPoint, got "
+            << "entry 'interpolation': expected cell | cellPoint | shares, got "
             << scheme << exit(FatalIOError);
     }
-    interpolation_.reset(new particleInterpolation(mesh_, scheme));
+    interpolation_.reset(new particleInterpolation(mesh_, scheme, solid_->shares()));
 
     // The particle's own disturbance out of the fluid velocity, on request:
     // an estimate for isolated particles; in a bed, and for the hindered laws
@@ -533,6 +533,16 @@ void Foam::nearbedCoupling::toParticles()
     }
     staticDrag(values);
     exchange_->scatter(particles_, values, handles_, widths_);
+
+    // The drag coefficients and the velocities read, through the shares,
+    // for the drag at each cell's own velocity (evolve)
+    if (interpolation_->usesShares())
+    {
+        scalarList k(particles_.dragCoeff);
+        List<vector> ku(particles_.size());
+        forAll(ku, i) ku[i] = k[i]*velocityInput_->interpolated(particles_, i);
+        solid_->readTotals(k, ku);
+    }
 }
 
 
@@ -631,10 +641,14 @@ void Foam::nearbedCoupling::evolve()
     const scalar t3 = diag_.now();
 
     depositParticles();
+    // with the shares: each share's drag at its own cell's velocity, as a
+    // Darcy term of the cell (momentum kept: the particle read the mean of
+    // the same shares)
     source_->set
     (
         solid_->drag(), solid_->dragCoeff(), solid_->volume(), solid_->momentum(),
-        U_, dt
+        U_, dt,
+        interpolation_->usesShares() ? solid_->ownCellDrag(U_) : tmp<vectorField>()
     );
     const scalar t4 = diag_.now();
 

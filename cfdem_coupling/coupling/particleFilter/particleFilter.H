@@ -143,15 +143,18 @@ public:
         template<class Type>
         void filterTotals(Field<Type>& total) const;
 
-        //- The field filtered, its walls at their values (a copy with the
-        //  field's boundary conditions); along z, then y, then x: the
-        //  adjoint of filterTotals (each axis' diffusion is self-adjoint in
-        //  the volume-weighted product, their product's adjoint is the
-        //  reversed product)
+        //- The field filtered (a copy with the field's boundary
+        //  conditions); along z, then y, then x: the adjoint of
+        //  filterTotals (each axis' diffusion is self-adjoint in the
+        //  volume-weighted product, their product's adjoint is the reversed
+        //  product). wallValues: the walls at the field's values (an odd
+        //  image where they hold zero), else no flux through them as in
+        //  filterTotals, which makes it the adjoint at walls too
         template<class Type>
         tmp<GeometricField<Type, fvPatchField, volMesh>> filtered
         (
-            const GeometricField<Type, fvPatchField, volMesh>& field
+            const GeometricField<Type, fvPatchField, volMesh>& field,
+            const bool wallValues = true
         ) const;
 
         //- The widths, for the coupling's summary

@@ -104,7 +104,8 @@ template<class Type>
 Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
 Foam::particleFilter::filtered
 (
-    const GeometricField<Type, fvPatchField, volMesh>& field
+    const GeometricField<Type, fvPatchField, volMesh>& field,
+    const bool wallValues
 ) const
 {
     tmp<GeometricField<Type, fvPatchField, volMesh>> tq
@@ -120,11 +121,11 @@ Foam::particleFilter::filtered
     const scalarField& V = mesh_.V();
     Field<Type> q(field.primitiveField());
     Field<Type> change(V.size());
-    // the walls at the field's values (an odd image where they hold zero);
-    // the axes in the reverse order of filterTotals (its adjoint)
+    // the walls at the field's values (an odd image where they hold zero)
+    // unless not wallValues; the axes in the reverse order of filterTotals (its adjoint)
     for (direction k = 3; k-- > 0;)
     {
-        const bool boundary = coupledFlux_[k] || wallFlux_[k];
+        const bool boundary = coupledFlux_[k] || (wallValues && wallFlux_[k]);
         for (label s = 0; s < nSub_[k]; ++s)
         {
             change = Zero;
@@ -133,7 +134,7 @@ Foam::particleFilter::filtered
             {
                 qf.primitiveFieldRef() = q;
                 qf.correctBoundaryConditions();
-                patchFluxes(k, qf, true, change);
+                patchFluxes(k, qf, wallValues, change);
             }
             forAll(q, ci) q[ci] += change[ci]/V[ci];
         }

@@ -48,7 +48,7 @@ Foam::vector Foam::fluidVelocity::selfShare
     }
     const scalar chi = selfDisturbance::handOver
     (
-        interp_.interpolate(voidfraction_, pointVoidFraction_, particles, i)
+        interp_.interpolate(voidfraction_, supportVoidFraction_, particles, i)
     );
     if (chi <= 0) return Zero;
     const vector& sigma = filter_.sigma();
@@ -71,17 +71,30 @@ void Foam::fluidVelocity::update(const coupledParticles&)
 {
     if (filter_.active())
     {
-        filteredU_ = filter_.filtered(U_);
-        pointU_ = interp_.pointValues(filteredU_());
+        // read with the shares, the exact adjoint of the totals' filter
+        // (no flux through walls): then u_p = sum_c W_pc U_c
+        filteredU_ = filter_.filtered(U_, !interp_.usesShares());
+        supportU_ = interp_.support(filteredU_());
         if (selfCorrection_)
         {
-            pointVoidFraction_ = interp_.pointValues(voidfraction_);
+            supportVoidFraction_ = interp_.support(voidfraction_);
         }
     }
     else
     {
-        pointU_ = interp_.pointValues(U_);
+        supportU_ = interp_.support(U_);
     }
+}
+
+
+Foam::vector Foam::fluidVelocity::interpolated
+(
+    const coupledParticles& particles,
+    const label i
+) const
+{
+    const volVectorField& U = filter_.active() ? filteredU_() : U_;
+    return interp_.interpolate(U, supportU_, particles, i);
 }
 
 
@@ -92,8 +105,7 @@ void Foam::fluidVelocity::evaluate
     scalar* value
 ) const
 {
-    const volVectorField& U = filter_.active() ? filteredU_() : U_;
-    vector u = interp_.interpolate(U, pointU_, particles, i);
+    vector u = interpolated(particles, i);
     if (selfCorrection_)
     {
         vector a = selfShare(particles, i, u);

@@ -83,12 +83,13 @@ class fluidVelocity
     //  through the filter takes
     const scalar floor_;
 
-    //- voidfraction at the points, for the hand-over in a bed
-    scalarField pointVoidFraction_;
+    //- The interpolation's support of voidfraction, for the hand-over in a
+    //  bed
+    scalarField supportVoidFraction_;
 
     //- U through the filter, where it filters
     tmp<volVectorField> filteredU_;
-    vectorField pointU_;
+    vectorField supportU_;
 
     //- Subtract the self-induced velocity
     const bool selfCorrection_;
@@ -119,6 +120,10 @@ public:
         const vector& U
     ) const;
 
+
+    //- U read at particle i through the filter and the interpolation,
+    //  before any correction
+    vector interpolated(const coupledParticles& particles, const label i) const;
 
     //- Largest accepted a
     static constexpr scalar aMax = 0.5;

@@ -5,19 +5,26 @@
 #include "particleInterpolation.H"
 #include "emptyFvPatch.H"
 
+const Foam::wordList Foam::particleInterpolation::schemes
+({"cell", "cellPoint", "shares"});
+
+
 Foam::particleInterpolation::particleInterpolation
 (
     const fvMesh& mesh,
-    const word& scheme
+    const word& scheme,
+    const particleShares& shares
 )
 :
     mesh_(mesh),
-    cellPoint_(scheme == "cellPoint")
+    cellPoint_(scheme == "cellPoint"),
+    shares_(scheme == "shares"),
+    particleShares_(shares)
 {
-    if (scheme != "cell" && scheme != "cellPoint")
+    if (!schemes.found(scheme))
     {
         FatalErrorInFunction
-            << "interpolation: expected cell | cellPoint, got " << scheme
+            << "interpolation: expected cell | cellPoint | shares, got " << scheme
             << exit(FatalError);
     }
     if (cellPoint_) setPointWeights();

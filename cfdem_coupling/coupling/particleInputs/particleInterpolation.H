@@ -9,6 +9,13 @@ Description
     computed once per coupling step for every field:
 
       - cell:      the value of the particle's cell.
+      - shares:    the mean of the values of the cells the particle's volume
+                   went to in the last deposit, weighted by its shares
+                   (particleShares, through the filter when there is one):
+                   what a particle reads is what it gives, so that its drag
+                   can be moved to its cells' own velocities without a
+                   momentum error (solidVolume::ownCellDrag). The parts in
+                   other ranks' cells are read there (an exchange per field).
       - cellPoint: linear in the tetrahedron of the cell's face-centre
                    decomposition that holds the centre: cell centre, face
                    centre and two consecutive points of the face. A point's
@@ -40,6 +47,7 @@ SourceFiles
 #include "pointFields.H"
 #include "emptyFvPatch.H"
 #include "coupledParticles.H"
+#include "particleShares.H"
 
 namespace Foam
 {
@@ -49,6 +57,10 @@ class particleInterpolation
     const fvMesh& mesh_;
 
     const bool cellPoint_;
+    const bool shares_;
+
+    //- The shares of the deposit (for shares)
+    const particleShares& particleShares_;
 
     //- Point values as weighted sums, weights normalised over every copy of
     //  the point (processor and periodic), fixed with the mesh: of cells for
@@ -69,30 +81,40 @@ class particleInterpolation
 
 public:
 
-    //- scheme: cell | cellPoint
-    particleInterpolation(const fvMesh& mesh, const word& scheme);
+    //- scheme: cell | cellPoint | shares
+    particleInterpolation
+    (
+        const fvMesh& mesh,
+        const word& scheme,
+        const particleShares& shares
+    );
+
+    //- The schemes, for the messages
+    static const wordList schemes;
 
     bool usesPoints() const { return cellPoint_; }
+    bool usesShares() const { return shares_; }
 
     //- Weights for every particle (once per coupling step), from particle
     //  'from' on: those before keep the weights of an earlier update (the
     //  static particles, whose positions do not change)
     void update(const coupledParticles& particles, const label from = 0);
 
-    //- Point values of a cell field (for cellPoint)
+    //- What interpolate() needs of a cell field besides its cell values:
+    //  its point values (cellPoint), the sums over each particle's parts in
+    //  other ranks' cells (shares: collective), nothing (cell)
     template<class Type>
-    tmp<Field<Type>> pointValues
+    tmp<Field<Type>> support
     (
         const GeometricField<Type, fvPatchField, volMesh>& vf
     ) const;
 
-    //- The field at particle i (pointValues: of the same field, or empty
-    //  for the cell scheme)
+    //- The field at particle i (support: of the same field)
     template<class Type>
     Type interpolate
     (
         const GeometricField<Type, fvPatchField, volMesh>& vf,
-        const Field<Type>& pointValues,
+        const Field<Type>& support,
         const coupledParticles& particles,
         const label i
     ) const;
@@ -106,11 +128,12 @@ public:
 #include "syncTools.H"
 
 template<class Type>
-Foam::tmp<Foam::Field<Type>> Foam::particleInterpolation::pointValues
+Foam::tmp<Foam::Field<Type>> Foam::particleInterpolation::support
 (
     const GeometricField<Type, fvPatchField, volMesh>& vf
 ) const
 {
+    if (shares_) return particleShares_.remote(vf.primitiveField());
     if (!cellPoint_) return tmp<Field<Type>>::New();
 
     tmp<Field<Type>> tvalues(new Field<Type>(mesh_.nPoints(), Zero));
@@ -136,13 +159,15 @@ template<class Type>
 Type Foam::particleInterpolation::interpolate
 (
     const GeometricField<Type, fvPatchField, volMesh>& vf,
-    const Field<Type>& pointValues,
+    const Field<Type>& support,
     const coupledParticles& particles,
     const label i
 ) const
 {
+    if (shares_) return particleShares_.local(vf.primitiveField(), i) + support[i];
     const label c = particles.cell[i];
     if (!cellPoint_) return vf[c];
+    const Field<Type>& pointValues = support;
 
     const face& f = mesh_.faces()[face_[i]];
     Type faceValue = Zero;

@@ -19,7 +19,7 @@ Foam::particleVoidFraction::particleVoidFraction
 
 void Foam::particleVoidFraction::update(const coupledParticles&)
 {
-    pointValues_ = interp_.pointValues(voidfraction_);
+    support_ = interp_.support(voidfraction_);
 }
 
 
@@ -30,7 +30,7 @@ void Foam::particleVoidFraction::evaluate
     scalar* value
 ) const
 {
-    value[0] = interp_.interpolate(voidfraction_, pointValues_, particles, i);
+    value[0] = interp_.interpolate(voidfraction_, support_, particles, i);
 }
 
 

@@ -27,7 +27,7 @@ class particleVoidFraction
 {
     const volScalarField& voidfraction_;
     const particleInterpolation& interp_;
-    scalarField pointValues_;
+    scalarField support_;
 
 public:
 

@@ -29,7 +29,7 @@ void Foam::pressureGradientForce::update(const coupledParticles&)
 {
     gMinusDrive_ = gravity_ - drive_.drivingAcceleration();
     gradp_.reset(new volVectorField("nearbed:gradp", fvc::grad(p_)));
-    pointValues_ = interp_.pointValues(gradp_());
+    support_ = interp_.support(gradp_());
 }
 
 
@@ -41,7 +41,7 @@ void Foam::pressureGradientForce::evaluate
 ) const
 {
     const vector gradP =
-        interp_.interpolate(gradp_(), pointValues_, particles, i) + gMinusDrive_;
+        interp_.interpolate(gradp_(), support_, particles, i) + gMinusDrive_;
     const vector f = -particles.volume(i)*rhoFluid_*gradP;
     value[0] = f.x(); value[1] = f.y(); value[2] = f.z();
 }

@@ -40,7 +40,7 @@ class pressureGradientForce
     vector gMinusDrive_;
 
     autoPtr<volVectorField> gradp_;
-    vectorField pointValues_;
+    vectorField support_;
 
 public:
 

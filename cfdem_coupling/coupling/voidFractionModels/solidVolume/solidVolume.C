@@ -49,7 +49,10 @@ Foam::solidVolume::solidVolume
     volume_(mesh.nCells(), Zero),
     drag_(mesh.nCells(), Zero),
     dragCoeff_(mesh.nCells(), Zero),
-    momentum_(mesh.nCells(), Zero)
+    momentum_(mesh.nCells(), Zero),
+    shares_(exchange),
+    readCoeff_(mesh.nCells(), Zero),
+    readDrag_(mesh.nCells(), Zero)
 {}
 
 
@@ -62,6 +65,7 @@ void Foam::solidVolume::deposit(const coupledParticles& particles)
     dragCoeff_ = Zero;
     momentum_ = Zero;
 
+    shares_.clear();
     nearbed::sparseExchange::buffers send;
     voidFractionModel::parts moving;
     // the static particles' parts, split once
@@ -79,6 +83,7 @@ void Foam::solidVolume::deposit(const coupledParticles& particles)
         if (i >= nStatic) model_.split(particles, i, moving);
         const voidFractionModel::parts& parts =
             i < nStatic ? staticParts_[i] : moving;
+        shares_.add(parts);
         const scalar V = particles.volume(i);
         const vector& F = particles.drag[i];
         const scalar b = particles.dragCoeff[i];
@@ -121,6 +126,7 @@ void Foam::solidVolume::deposit(const coupledParticles& particles)
                     << " is in this processor's box but in none of its cells"
                     << abort(FatalError);
             }
+            shares_.received(from.first, c);
             volume_[c] += rec[3];
             drag_[c] += vector(rec[4], rec[5], rec[6]);
             dragCoeff_[c] += rec[7];
@@ -267,6 +273,41 @@ void Foam::solidVolume::filter(const bool report)
             << filter_.sigma() << " m, solid volume " << before
             << " m^3 before, " << after << " m^3 after" << endl;
     }
+}
+
+
+void Foam::solidVolume::readTotals
+(
+    const UList<scalar>& k,
+    const UList<vector>& ku
+)
+{
+    shares_.depositTotals(k, readCoeff_);
+    shares_.depositTotals(ku, readDrag_);
+    if (!filter_.active()) return;
+    // one pass for both (as filter() does)
+    tensorField packed(readDrag_.size());
+    forAll(packed, c)
+    {
+        const vector& f = readDrag_[c];
+        packed[c] = tensor(readCoeff_[c], 0, 0, f.x(), f.y(), f.z(), 0, 0, 0);
+    }
+    filter_.filterTotals(packed);
+    forAll(packed, c)
+    {
+        const tensor& t = packed[c];
+        readCoeff_[c] = t.xx();
+        readDrag_[c] = vector(t.yx(), t.yy(), t.yz());
+    }
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::solidVolume::ownCellDrag
+(
+    const volVectorField& U
+) const
+{
+    return readCoeff_*U.primitiveField() - readDrag_;
 }
 
 

@@ -12,7 +12,9 @@ Description
     conservatively; the particle filter (particleFilter: conservative, no
     flux through walls); and the void fraction
     from the solid volume, with the check that the cells hold the particles'
-    volume.
+    volume. The shares are kept (particleShares) for what the particles of
+    the next step read with interpolation shares, and for the drag's
+    shares at their own cells' velocity (readTotals).
 
 SourceFiles
     solidVolume.C
@@ -29,6 +31,7 @@ SourceFiles
 #include "particleExchange.H"
 #include "voidFractionModel.H"
 #include "particleFilter.H"
+#include "particleShares.H"
 
 namespace Foam
 {
@@ -58,6 +61,14 @@ class solidVolume
         //- The parts of the static particles (the first nStatic of the
         //  particles), split once
         List<voidFractionModel::parts> staticParts_;
+
+        //- Every particle's parts of the last deposit
+        particleShares shares_;
+
+        //- Cell totals of the particles' drag coefficients k and of k times
+        //  the velocity they read, through the shares and the filter
+        scalarField readCoeff_;
+        vectorField readDrag_;
 
 
 public:
@@ -101,6 +112,21 @@ public:
         const vectorField& drag() const { return drag_; }
         const scalarField& dragCoeff() const { return dragCoeff_; }
         const vectorField& momentum() const { return momentum_; }
+
+        //- The shares of the last deposit
+        const particleShares& shares() const { return shares_; }
+
+        //- Per particle of the last deposit, its drag coefficient k and k
+        //  times the velocity u it read, into cell totals through the
+        //  shares and the filter (collective)
+        void readTotals(const UList<scalar>& k, const UList<vector>& ku);
+
+        //- Per cell, the drag of the particles' shares at the cell's own
+        //  velocity U less that at the velocities the particles read:
+        //  sum_p W_pc k_p (U_c - u_p) [N], from readTotals. Zero in sum
+        //  where u_p = sum_c W_pc U_c (interpolation shares), so that it
+        //  moves the fluid's drag between a particle's cells and nowhere else
+        tmp<vectorField> ownCellDrag(const volVectorField& U) const;
 };
 
 } // End namespace Foam
