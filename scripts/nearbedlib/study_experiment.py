@@ -106,6 +106,8 @@ VARIANTS = {
                "the grains read the fluid through their volume's shares, each share's drag "
                "given at its own cell's velocity (what a grain reads is what it gives; the "
                "converged corrector)"),
+    "shares-cells-z2": (["-prel", "0", "-interp", "shares", "-mesh", "16x8x45"],
+                        "the shares on cells of half the height (1 D x 1 D x 0.5 D)"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),

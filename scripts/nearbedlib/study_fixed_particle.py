@@ -27,8 +27,11 @@ from .lammps_dump import read_dump
 
 D, NU, RHO_F, RHO_P = 1e-3, 1e-4, 1000.0, 2500.0
 H, LX, LY = 10 * D, 30 * D, 15 * D
-VARIANTS = {"standard": ("standard", "none"), "ewy": ("ewy", "none"), "A2": ("A2", "none"),
-            "A2+stokeslet": ("A2", "stokeslet"), "standard+stokeslet": ("standard", "stokeslet")}
+# variant: (law, selfInducedVelocity, interpolation)
+VARIANTS = {"standard": ("standard", "none", "cellPoint"), "ewy": ("ewy", "none", "cellPoint"),
+            "A2": ("A2", "none", "cellPoint"), "A2+stokeslet": ("A2", "stokeslet", "cellPoint"),
+            "standard+stokeslet": ("standard", "stokeslet", "cellPoint"),
+            "A2+shares": ("A2", "none", "shares"), "standard+shares": ("standard", "none", "shares")}
 
 
 def reference():
@@ -51,7 +54,7 @@ def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divid
     with dem_steps DEM steps per fluid step and the void-fraction model void_fraction: a dict
     of A, Re_ref (the Re_p of the measured u(h)), the case folder, the simulated time and the
     solver's ExecutionTime (CPU) and ClockTime [s] at the end and after the first step."""
-    model, self_induced = VARIANTS[variant]
+    model, self_induced, interpolation = VARIANTS[variant]
     h = hd * D
     u_h = re * NU / D
     f = u_h * NU / (H * h - h * h / 2)          # u(z) = (f/nu)(H z - z^2/2)
@@ -75,7 +78,8 @@ def fixed_particle(root, hd, re, nz, variant, dem_steps=10, void_fraction="divid
                         drive={"drive": "pressureGradient", "gradP": f"({-f!r} 0 0)"},
                         fix_args=f"model {model}" + (" bed plane 0" if model == "A2" else ""),
                         coupling={"selfInducedVelocity": self_induced,
-                                  "voidFraction": void_fraction}, u0=u0,
+                                  "voidFraction": void_fraction,
+                                  "interpolation": interpolation}, u0=u0,
                         dem_after="dump d all custom 10 dump.f id f_drag[1]\n"
                                   'dump_modify d format "%d %.12g"\n')
     script = os.path.join(case, "DEM", "in.coupled")      # held: not integrated

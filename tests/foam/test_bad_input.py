@@ -326,6 +326,14 @@ def test_bad_field_value_is_located(case, field, internal, patch, message):
     assert message in out, out[-2000:]
 
 
+def test_voidfraction_at_its_limit_to_round_off_is_accepted(case):
+    """The coupling's solid-fraction limit fills a cell to 1 - voidfractionMin, which 1 - V_s/V
+    can leave a unit in the last place below voidfractionMin (0.0099999999999998979 for
+    0.01: a moving bed on cells of 0.25 D stopped there): accepted, as 1 + SMALL is above."""
+    fc.set_internal_field(case / "0" / "voidfraction", [1.0, 1.0, 1.0, 0.0099999999999998979])
+    run_ok(case)
+
+
 def test_voidfraction_range_follows_voidfractionMin(case):
     fc.set_entries(case / "constant" / "channelProperties", voidfractionMin=0.5)
     fc.set_internal_field(case / "0" / "voidfraction", [0.4, 1.0, 1.0, 1.0])
