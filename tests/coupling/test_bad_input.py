@@ -70,7 +70,8 @@ CASES = {
     "unknown model": (lambda c: open(coupling_file(c), "a").write("voidFraction cubes;\n"),
                       "Unknown voidFraction cubes"),
     "unknown interpolation": (lambda c: open(coupling_file(c), "a").write("interpolation linear;\n"),
-                              "entry 'interpolation': expected cell | cellPoint, got linear"),
+                              "entry 'interpolation': expected cell | cellPoint | shares, "
+                              "got linear"),
     "unknown source": (lambda c: open(coupling_file(c), "a").write("momentumSource implicit;\n"),
                        "Unknown momentumSource implicit"),
     "no DEM directory": (lambda c: edit(coupling_file(c), r'^demDirectory .*$', 'demDirectory "../DEMx";'),
