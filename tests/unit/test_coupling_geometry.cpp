@@ -390,12 +390,11 @@ TEST_F(Filter, WhatAParticleReadsWithItsSharesIsWhatItGives)
     const Foam::vectorField support(interp.support(Uf()));
     Foam::vector read = Foam::Zero;
     Foam::scalar magRead = 0;
-    Foam::List<Foam::vector> ku(particles.size());
-    forAll(ku, i) {
-      const Foam::vector u = interp.interpolate(Uf(), support, particles, i);
-      read += q[i] * u;
-      magRead += q[i] * Foam::mag(u);
-      ku[i] = q[i] * u;
+    Foam::List<Foam::vector> u(particles.size());
+    forAll(u, i) {
+      u[i] = interp.interpolate(Uf(), support, particles, i);
+      read += q[i] * u[i];
+      magRead += q[i] * Foam::mag(u[i]);
     }
     Foam::scalarField given(mesh_->nCells());
     shares.depositTotals(qs, given);
@@ -404,7 +403,7 @@ TEST_F(Filter, WhatAParticleReadsWithItsSharesIsWhatItGives)
     EXPECT_LT(Foam::mag(read - gave), 1e-13 * magRead) << "widths " << str(widths);
 
     // the drag moved to the cells' own velocities: zero in sum, not in every cell
-    solid.readTotals(qs, ku);
+    solid.readTotals(qs, u);
     const Foam::vectorField moved(solid.ownCellDrag(U));
     EXPECT_LT(Foam::mag(Foam::sum(moved)), 1e-13 * magRead);
     EXPECT_GT(Foam::max(Foam::mag(moved)), 1e-3 * magRead / particles.size());

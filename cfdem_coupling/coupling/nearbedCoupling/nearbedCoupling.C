@@ -538,10 +538,9 @@ void Foam::nearbedCoupling::toParticles()
     // for the drag at each cell's own velocity (evolve)
     if (interpolation_->usesShares())
     {
-        scalarList k(particles_.dragCoeff);
-        List<vector> ku(particles_.size());
-        forAll(ku, i) ku[i] = k[i]*velocityInput_->interpolated(particles_, i);
-        solid_->readTotals(k, ku);
+        List<vector> u(particles_.size());
+        forAll(u, i) u[i] = velocityInput_->interpolated(particles_, i);
+        solid_->readTotals(particles_.dragCoeff, u);
     }
 }
 

@@ -42,16 +42,22 @@ void Foam::particleShares::add(const voidFractionModel::parts& p)
 }
 
 
-void Foam::particleShares::checkReceived(const int rank, const size_t records) const
+void Foam::particleShares::checkRecords
+(
+    const std::map<int, DynamicList<label>>& kept,
+    const int rank,
+    const size_t records,
+    const char* what
+)
 {
-    const auto sent = sentParticle_.find(rank);
-    const size_t n = sent == sentParticle_.end() ? 0 : sent->second.size();
+    const auto parts = kept.find(rank);
+    const size_t n = parts == kept.end() ? 0 : parts->second.size();
     if (n != records)
     {
         FatalErrorInFunction
-            << "rank " << rank << " returned " << label(records)
-            << " values for the " << label(n) << " particle parts sent to it"
-            << abort(FatalError);
+            << "rank " << rank << " sent " << label(records)
+            << " records for the " << label(n) << " particle parts "
+            << what << abort(FatalError);
     }
 }
 

@@ -57,8 +57,34 @@ class particleShares
     //  in the order received
     std::map<int, DynamicList<label>> receivedCell_;
 
-    //- The received buffers, each checked against what was sent
-    void checkReceived(const int rank, const size_t records) const;
+    //- A buffer from rank holds one record per part kept for it (in
+    //  kept); what: how those parts came to be kept, for the message
+    static void checkRecords
+    (
+        const std::map<int, DynamicList<label>>& kept,
+        const int rank,
+        const size_t records,
+        const char* what
+    );
+
+    //- A value's components onto a buffer, and the k-th value of one
+    template<class Type>
+    static void pack(std::vector<double>& buf, const Type& v)
+    {
+        for (direction d = 0; d < pTraits<Type>::nComponents; ++d)
+        {
+            buf.push_back(component(v, d));
+        }
+    }
+
+    template<class Type>
+    static Type unpack(const std::vector<double>& buf, const label k)
+    {
+        const direction n = pTraits<Type>::nComponents;
+        Type v;
+        for (direction d = 0; d < n; ++d) setComponent(v, d) = buf[n*k + d];
+        return v;
+    }
 
 public:
 
@@ -120,10 +146,7 @@ Foam::tmp<Foam::Field<Type>> Foam::particleShares::remote
     {
         std::vector<double>& buf = send[from.first];
         buf.reserve(n*from.second.size());
-        for (const label c : from.second)
-        {
-            for (direction d = 0; d < n; ++d) buf.push_back(component(values[c], d));
-        }
+        for (const label c : from.second) pack(buf, values[c]);
     }
     const nearbed::sparseExchange::buffers recv = exchange_.exchange(send);
 
@@ -131,16 +154,10 @@ Foam::tmp<Foam::Field<Type>> Foam::particleShares::remote
     Field<Type>& sum = tsum.ref();
     for (const auto& from : recv)
     {
-        const std::vector<double>& buf = from.second;
-        checkReceived(from.first, buf.size()/n);
+        checkRecords(sentParticle_, from.first, from.second.size()/n, "sent to it");
         const DynamicList<label>& who = sentParticle_.at(from.first);
         const DynamicList<scalar>& w = sentWeight_.at(from.first);
-        forAll(who, k)
-        {
-            Type v;
-            for (direction d = 0; d < n; ++d) setComponent(v, d) = buf[n*k + d];
-            sum[who[k]] += w[k]*v;
-        }
+        forAll(who, k) sum[who[k]] += w[k]*unpack<Type>(from.second, k);
     }
     return tsum;
 }
@@ -168,31 +185,18 @@ void Foam::particleShares::depositTotals
         const DynamicList<scalar>& w = sentWeight_.at(to.first);
         std::vector<double>& buf = send[to.first];
         buf.reserve(n*to.second.size());
-        forAll(to.second, k)
-        {
-            const Type v = w[k]*perParticle[to.second[k]];
-            for (direction d = 0; d < n; ++d) buf.push_back(component(v, d));
-        }
+        forAll(to.second, k) pack(buf, Type(w[k]*perParticle[to.second[k]]));
     }
     const nearbed::sparseExchange::buffers recv = exchange_.exchange(send);
     for (const auto& from : recv)
     {
-        const std::vector<double>& buf = from.second;
-        const auto cells = receivedCell_.find(from.first);
-        if (cells == receivedCell_.end() || size_t(n*cells->second.size()) != buf.size())
-        {
-            FatalErrorInFunction
-                << "rank " << from.first << " sent " << buf.size()/n
-                << " particle parts where its deposit sent "
-                << (cells == receivedCell_.end() ? 0 : cells->second.size())
-                << abort(FatalError);
-        }
-        forAll(cells->second, k)
-        {
-            Type v;
-            for (direction d = 0; d < n; ++d) setComponent(v, d) = buf[n*k + d];
-            totals[cells->second[k]] += v;
-        }
+        checkRecords
+        (
+            receivedCell_, from.first, from.second.size()/n,
+            "received from it in the deposit"
+        );
+        const DynamicList<label>& cells = receivedCell_.at(from.first);
+        forAll(cells, k) totals[cells[k]] += unpack<Type>(from.second, k);
     }
 }
 

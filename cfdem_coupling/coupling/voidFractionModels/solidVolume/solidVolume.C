@@ -279,23 +279,23 @@ void Foam::solidVolume::filter(const bool report)
 void Foam::solidVolume::readTotals
 (
     const UList<scalar>& k,
-    const UList<vector>& ku
+    const UList<vector>& u
 )
 {
-    shares_.depositTotals(k, readCoeff_);
-    shares_.depositTotals(ku, readDrag_);
-    if (!filter_.active()) return;
-    // one pass for both (as filter() does)
-    tensorField packed(readDrag_.size());
-    forAll(packed, c)
+    // k and k u in the components of a tensor: one exchange and one filter
+    // pass for both (as filter() does for the deposit)
+    tensorField perParticle(k.size());
+    forAll(perParticle, i)
     {
-        const vector& f = readDrag_[c];
-        packed[c] = tensor(readCoeff_[c], 0, 0, f.x(), f.y(), f.z(), 0, 0, 0);
+        const vector ku = k[i]*u[i];
+        perParticle[i] = tensor(k[i], 0, 0, ku.x(), ku.y(), ku.z(), 0, 0, 0);
     }
-    filter_.filterTotals(packed);
-    forAll(packed, c)
+    tensorField totals(mesh_.nCells());
+    shares_.depositTotals(perParticle, totals);
+    filter_.filterTotals(totals);
+    forAll(totals, c)
     {
-        const tensor& t = packed[c];
+        const tensor& t = totals[c];
         readCoeff_[c] = t.xx();
         readDrag_[c] = vector(t.yx(), t.yy(), t.yz());
     }

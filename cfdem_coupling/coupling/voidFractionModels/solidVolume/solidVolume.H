@@ -119,7 +119,7 @@ public:
         //- Per particle of the last deposit, its drag coefficient k and k
         //  times the velocity u it read, into cell totals through the
         //  shares and the filter (collective)
-        void readTotals(const UList<scalar>& k, const UList<vector>& ku);
+        void readTotals(const UList<scalar>& k, const UList<vector>& u);
 
         //- Per cell, the drag of the particles' shares at the cell's own
         //  velocity U less that at the velocities the particles read:
