@@ -1,7 +1,9 @@
 """A coupled run resumed from its written state (fluid time directories, the DEM restart written
 with them, the coupling's carry field) goes on as the uninterrupted run: particles and fluid agree
 to round-off (1e-10 of their scales after 10 more steps); also with static particles kept by the
-fluid side and the drag of buried particles held."""
+fluid side and the drag of buried particles held, and with the grains reading through the shares
+their volume went to (interpolation shares: the first read after the resume takes the shares of
+the deposit the resumed run makes first, as the uninterrupted run takes those of its last)."""
 import os
 import re
 
@@ -28,7 +30,11 @@ def apart(n=20, seed=5):
 SKIPS = "model standard bed plane 0.003 buried 1 0.1 2"
 
 
-def make(tmp_path, name, end, skips=False):
+def make(tmp_path, name, end, variant="plain"):
+    skips = variant == "skips"
+    coupling = {"staticParticles": "cached"} if skips else {}
+    if variant == "shares":
+        coupling["interpolation"] = "shares"
     body = cc.particle_lines(apart(), D, RHO_P)
     after = ("dump d all custom 1 dump.particles id x y z vx vy vz omegax omegay omegaz\n"
              "dump_modify d sort id\n"
@@ -36,8 +42,7 @@ def make(tmp_path, name, end, skips=False):
     root = cc.make_case(tmp_path / name, box=BOX, cells=(4, 2, 4), nu=NU, end=end,
                         write_interval=0.01, dem_body=body, dem_after=after, restartable=True,
                         contacts={"restitution": 0.1}, dem_dt=1e-5, decompose=(2, 1, 1),
-                        **({"fix_args": SKIPS, "coupling": {"staticParticles": "cached"}}
-                           if skips else {}))
+                        coupling=coupling, **({"fix_args": SKIPS} if skips else {}))
     if skips:
         path = os.path.join(root, "DEM", "in.coupled")
         text = open(path).read().replace("fix integr all nve/sphere",
@@ -46,13 +51,13 @@ def make(tmp_path, name, end, skips=False):
     return root
 
 
-@pytest.mark.parametrize("skips", [False, True])
-def test_resumed_run_matches_uninterrupted(tmp_path, skips):
-    whole = make(tmp_path, "whole", 0.02, skips)
+@pytest.mark.parametrize("variant", ["plain", "skips", "shares"])
+def test_resumed_run_matches_uninterrupted(tmp_path, variant):
+    whole = make(tmp_path, "whole", 0.02, variant)
     out = cc.run(whole, np_=2)
-    if skips:
+    if variant == "skips":
         assert "staticParticles      cached: 6 kept by the fluid side" in out.stdout
-    split = make(tmp_path, "split", 0.01, skips)
+    split = make(tmp_path, "split", 0.01, variant)
     cc.run(split, np_=2)
     control = os.path.join(split, "CFD", "system", "controlDict")
     text = open(control).read()
