@@ -150,7 +150,7 @@ _PATTERNS = {
     "warned_relaxation": re.compile(r"(?<!fluid )relaxation number \S+ > "),
     "warned_fluid_relaxation": re.compile(r"fluid relaxation number \S+ > "),
     "warned_courant": re.compile(r"particle Courant number \S+ > "),
-    "warned_cells": re.compile(r"cells smaller than \S+ particle volumes"),
+    "warned_cells": re.compile(r"(cells|kernels) smaller than \S+ particle volumes"),
 }
 _REFUSED_STEP = re.compile(r"drag is unstable at step (\d+)")
 _ERROR_LINE = re.compile(r"^(ERROR|.*FOAM FATAL).*$", re.M)

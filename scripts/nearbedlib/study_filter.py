@@ -20,9 +20,11 @@ resumes; --report prints the tables from the ledger without running):
     nice scripts/nearbed study filter --part settling --widths 2 --height 2
     nice scripts/nearbed study filter --part bedload --width 2 --states 4
     scripts/nearbed study filter --report
+    scripts/nearbed study filter --refresh     # the bedload runs on disk read again
 """
 import contextlib
 import csv
+import json
 import math
 import os
 
@@ -43,7 +45,7 @@ SETTLING_COLUMNS = ["width", "height", "cell_D", "box_D", "self_induced", "U_ove
 FIXED_COLUMNS = ["width", "height", "cell_D", "model", "hd", "Re_p", "A", "A_resolved", "error",
                  "cpu_s"]
 BEDLOAD_COLUMNS = ["width", "height", "mesh", "shift", "end_s", "q", "q_error", "steady_from_s",
-                   "cpu_s", "wall_s", "case"]
+                   "cpu_s", "wall_s", "case", "origin_below_bed_D", "theta_cfd_over_theta"]
 # the case's box in grain diameters (cases/bedload: 16 D x 8 D x 17 D)
 BOX_D = (16, 8, 17)
 
@@ -192,6 +194,40 @@ def bedload_arguments(width, height, mesh, shift, end):
     return args
 
 
+def bedload_measures(summary):
+    """The ledger's measures of a finished bedload run (its transport.json): q with its record's
+    error, where its steady part began, how far below the bed surface the clear flow's profile
+    starts (the flow's origin, in D) and the share of the Shields number the fluid's own stress
+    still carries at the bed surface."""
+    def value(key):
+        v = summary.get(key)
+        return "nan" if v is None else v
+    theta, theta_cfd = summary.get("Theta"), summary.get("Theta_cfd")
+    return dict(q=summary["q"], q_error=value("q_uncertainty"),
+                steady_from_s=summary.get("steady_from_s") or "nan",
+                origin_below_bed_D=value("flow_origin_below_bed_D"),
+                theta_cfd_over_theta="nan" if not theta or theta_cfd is None
+                else theta_cfd / theta)
+
+
+def refresh_bedload(path):
+    """The bedload ledger's measures read again from each row's run where it is still on disk
+    (measures added to the ledger since); the rows of runs no longer kept stay as they are.
+    Returns the number of rows read again."""
+    rows, again = read_ledger(path), 0
+    for row in rows:
+        summary = os.path.join(row.get("case") or "", "transport.json")
+        if os.path.isfile(summary):
+            with open(summary) as f:
+                row.update(bedload_measures(json.load(f)))
+            again += 1
+    if rows:
+        with open(path) as f:
+            header = f.readline()
+        write_ledger(path, BEDLOAD_COLUMNS, rows, header)
+    return again
+
+
 def run_bedload(args):
     """The bedload states not in the ledger, through the ensemble's runner (a finished run of
     the same options is taken as it is, an unfinished one started afresh: its cost is of a
@@ -221,12 +257,9 @@ def run_bedload(args):
             return
         s, cpu, wall = results
         state, case = outcome.state, outcome.state.directory
-        err = s.get("q_uncertainty")
         row = dict(width=args.width, height=args.height, mesh=meshes[state.name],
-                   shift=state.shift, end_s=args.end, q=s["q"],
-                   q_error="nan" if err is None else err,
-                   steady_from_s=s.get("steady_from_s") or "nan", cpu_s=f"{cpu:.1f}",
-                   wall_s=f"{wall:.1f}", case=case)
+                   shift=state.shift, end_s=args.end, cpu_s=f"{cpu:.1f}", wall_s=f"{wall:.1f}",
+                   case=case, **bedload_measures(s))
         append_row(args.bedload_ledger, BEDLOAD_COLUMNS, row, header)
         print(f"width {args.width:g} mesh {meshes[state.name]} shift {state.shift:g}: q = "
               f"{s['q']:.4e} m^2/s (CPU {cpu / args.end:.1f} s per simulated s)", flush=True)
@@ -252,13 +285,13 @@ def fixed_table(rows):
     return "\n".join(lines)
 
 
-def free_space_share(width, cell_d, a_resolved, d=1.0):
+def free_space_share(width, cell_d, a_resolved, d=1.0, height=0.0):
     """The free-space Stokes estimate of the share a of its relative velocity that a held
     sphere's own disturbance takes through the kernel (fluidVelocity.H: the Gaussian of
-    variances 2 sigma^2 + h^2/4 + R^2/5 along x and y, h^2/4 + R^2/5 along z, in D), at the
-    resolved drag coefficient A: a = 3 pi mu D A c_h, no wall image, Re -> 0."""
+    variances 2 sigma^2 + h^2/4 + R^2/5 along x and y, 2 sigma_z^2 + h^2/4 + R^2/5 along z, in
+    D), at the resolved drag coefficient A: a = 3 pi mu D A c_h, no wall image, Re -> 0."""
     own = cell_d ** 2 / 4 + (d / 2) ** 2 / 5
-    sh, sz = math.sqrt(own + 2 * width ** 2), math.sqrt(own)
+    sh, sz = math.sqrt(own + 2 * width ** 2), math.sqrt(own + 2 * height ** 2)
     big, diff = sh * sh, sh * sh - sz * sz
     r = diff / big
     if abs(r) < 1e-3:
@@ -275,16 +308,17 @@ def fixed_points_table(rows, model="A2"):
     """Per point: A against the resolved drag, the free-space estimate of the disturbance's
     share a and the share measured (1 - A/A_resolved) over it: what a wall image and the
     finite-Re reduction would have to give."""
-    lines = ["| filter width [D] | cells [D] | h/D | Re_p | A coupled | A resolved | error | "
-             "free-space a | measured a / free-space a |", "|---:|---:|---:|---:|---:|---:|---:|"
-             "---:|---:|"]
+    lines = ["| filter width [D] | filter height [D] | cells [D] | h/D | Re_p | A coupled | "
+             "A resolved | error | free-space a | measured a / free-space a |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         if r["model"] != model or float(r["width"]) == 0:
             continue
         w, cell, a_res = float(r["width"]), float(r["cell_D"]), float(r["A_resolved"])
-        a_free = free_space_share(w, cell, a_res)
+        a_free = free_space_share(w, cell, a_res, height=float(r["height"]))
         measured = 1 - float(r["A"]) / a_res
-        lines.append(f"| {w:g} | {r['cell_D']} | {float(r['hd']):g} | {float(r['Re_p']):g} | "
+        lines.append(f"| {w:g} | {float(r['height']):g} | {r['cell_D']} | {float(r['hd']):g} | "
+                     f"{float(r['Re_p']):g} | "
                      f"{float(r['A']):.4f} | {a_res:.4f} | {100 * float(r['error']):+.1f} % | "
                      f"{a_free:.3f} | {measured / a_free:.2f} |")
     return "\n".join(lines)
@@ -292,15 +326,17 @@ def fixed_points_table(rows, model="A2"):
 
 def bedload_table(rows, end):
     """Per (width, height, mesh): q from the states run, against the mesh of 1 D (16x8x17) at
-    the same filter."""
+    the same filter, and the states' mean of the flow's origin below the bed surface (blank
+    where no state of the group has it: rows from before the ledger took it)."""
     groups = {}
     for r in rows:
         if float(r["end_s"]) != end:
             continue
         groups.setdefault((float(r["width"]), float(r["height"]), r["mesh"]), []).append(
-            (float(r["q"]), float(r["cpu_s"])))
+            (float(r["q"]), float(r["cpu_s"]), float(r.get("origin_below_bed_D") or "nan")))
     lines = ["| filter width [D] | filter height [D] | mesh | cells [D] (x, y, z) | states | q "
-             "[m^2/s] | against 16x8x17 | CPU s per s |", "|---:|---:|---|---|---:|---:|---:|---:|"]
+             "[m^2/s] | against 16x8x17 | flow's origin below the bed [D] | CPU s per s |",
+             "|---:|---:|---|---|---:|---:|---:|---:|---:|"]
     for (w, h, mesh), runs in sorted(groups.items()):
         q, q_err = ensemble.mean_and_error([x[0] for x in runs])
         base = groups.get((w, h, "16x8x17"))
@@ -313,14 +349,19 @@ def bedload_table(rows, end):
         n = [int(v) for v in mesh.split("x")]
         cells = ", ".join(f"{b / k:.2g}" for b, k in zip(BOX_D, n))
         cpu = np.mean([x[1] for x in runs]) / end
+        origins = [x[2] for x in runs if math.isfinite(x[2])]
+        origin = f"{np.mean(origins):.2f}" if origins else ""
         lines.append(f"| {w:g} | {h:g} | {mesh} | {cells} | {len(runs)} | {q:.4e} +- "
-                     f"{q_err:.1e} | {against} | {cpu:.1f} |")
+                     f"{q_err:.1e} | {against} | {origin} | {cpu:.1f} |")
     return "\n".join(lines)
 
 
 def cmd_filter(args):
     os.makedirs(args.keep, exist_ok=True)
-    if not args.report:
+    if args.refresh:
+        print(f"{args.bedload_ledger}: {refresh_bedload(args.bedload_ledger)} rows read again "
+              "from their runs")
+    elif not args.report:
         if args.part in ("fixed", "all"):
             run_fixed(args)
         if args.part in ("settling", "all"):
@@ -361,6 +402,9 @@ def add_arguments(p):
     p.add_argument("--jobs", type=int, default=1,
                    help="bedload: states run at once, one rank each (default 1)")
     p.add_argument("--report", action="store_true", help="the tables of the ledgers, no runs")
+    p.add_argument("--refresh", action="store_true",
+                   help="bedload: the ledger's measures read again from the runs still on disk "
+                        "(then the tables, no runs)")
     p.add_argument("--keep", default=os.path.join(os.getcwd(), "study_filter"),
                    help="the runs' folder (default ./study_filter)")
     p.add_argument("--fixed-ledger", default=str(FIXED_LEDGER))

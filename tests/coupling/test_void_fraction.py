@@ -121,3 +121,28 @@ def test_filter_conserves_and_spreads(tmp_path):
         assert (f"the filter's standard deviation along {axis}, 0.001 m, is below the largest "
                 f"cell's width 0.0025 m: there the cells, not the filter, set the kernel"
                 in " ".join(out.stdout.split()))
+
+
+def test_thin_cells_warn_without_the_filter_and_not_through_it(tmp_path):
+    """Cells of 2.5 D x 2.5 D x 0.1 D hold 1.19 grain volumes: the coupling warns that the void
+    fraction follows the mesh. Through a filter of 2 D across the flow the kernel that shares a
+    grain is the cell widened by the Gaussian, per axis sqrt(h^2 + 12 sigma^2) of the same
+    variance: (2.5^2 + 48) D^2 x 0.1 D over pi/6 D^3, 10.4 grain volumes, and it does not warn
+    (docs/coupling.md: with that filter, cells 0.25 D thin converge q where without it they do
+    not)."""
+    cells = (4, 2, 100)
+    out = {}
+    for name, extra in (("plain", {}), ("filtered", {"filterWidth": "2"})):
+        case = cc.make_case(tmp_path / name, box=BOX, cells=cells, end=0.001, gravity=(0, 0, 0),
+                            dem_body=cc.particle_lines([(2e-3, 2e-3, 3e-3)], D, 2500.0),
+                            coupling={"frozenFluid": "on", **extra})
+        run = cc.run(case)
+        out[name] = " ".join((run.stdout + (run.stderr or "")).split())
+    cell_ratio = (H * H * 0.1e-3) / (math.pi / 6 * D ** 3)
+    shown = out["plain"].split("cell/particle volume ")[1].split()[0]
+    assert abs(float(shown) / cell_ratio - 1) < 1e-6
+    assert "cells smaller than 2 particle volumes" in out["plain"]
+    kernel = (H ** 2 + 12 * (2 * D) ** 2) * 0.1e-3 / (math.pi / 6 * D ** 3)
+    shown = out["filtered"].split("kernel/particle volume ")[1].split()[0]
+    assert abs(float(shown) / kernel - 1) < 1e-6
+    assert "particle volumes: the void fraction follows the mesh" not in out["filtered"]
