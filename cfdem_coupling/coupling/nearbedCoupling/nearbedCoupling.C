@@ -13,7 +13,6 @@
 #include "OStringStream.H"
 #include "recordSegments.H"
 #include "nearbed_exchange.h"
-#include "boundBox.H"
 
 #include <cmath>
 #include <sys/statvfs.h>
@@ -244,35 +243,17 @@ Foam::nearbedCoupling::nearbedCoupling
     voidfraction_.oldTime() == voidfraction_;
 
     // Cell-to-particle volume ratio, once: the mesh and the particles' sizes
-    // do not change. With the filter what shares a grain's volume is the
-    // kernel, the cell widened by the Gaussian: per axis the width of the
-    // same variance, sqrt(h^2 + 12 sigma^2) (docs/coupling.md: with a
-    // filter of 2 D, cells 0.25 D thin converge where without it they do not)
+    // do not change. With the filter what shares a grain's volume is its
+    // kernel (docs/coupling.md: with a filter of 2 D, cells 0.25 D thin
+    // converge where without it they do not)
     {
         const scalar vp = constant::mathematical::pi/6*pow3(dMax_);
-        const scalar cellRatio = vp > 0 ? gMin(mesh_.V())/vp : GREAT;
-        Info<< "    cell/particle volume " << cellRatio
+        scalar ratio = vp > 0 ? gMin(mesh_.V())/vp : GREAT;
+        Info<< "    cell/particle volume " << ratio
             << " (smallest cell over largest particle)";
-        scalar ratio = cellRatio;
         if (filter_->active())
         {
-            const vector& sigma = filter_->sigma();
-            const pointField& points = mesh_.points();
-            scalar smallest = GREAT;
-            forAll(mesh_.cellPoints(), c)
-            {
-                boundBox bb;
-                for (const label pt : mesh_.cellPoints()[c]) bb.add(points[pt]);
-                const vector h = bb.span();
-                scalar v = 1;
-                for (direction d = 0; d < 3; ++d)
-                {
-                    v *= std::sqrt(sqr(h[d]) + 12*sqr(sigma[d]));
-                }
-                smallest = min(smallest, v);
-            }
-            reduce(smallest, minOp<scalar>());
-            ratio = vp > 0 ? smallest/vp : GREAT;
+            ratio = vp > 0 ? filter_->smallestKernelVolume()/vp : GREAT;
             Info<< ", kernel/particle volume " << ratio
                 << " (the smallest cell with the filter)";
         }

@@ -16,7 +16,8 @@ Foam::particleFilter::particleFilter(const fvMesh& mesh, const vector& widths)
     coupledFlux_{false, false, false},
     wallFlux_{false, false, false},
     nSub_{0, 0, 0},
-    sigma_(Zero)
+    sigma_(Zero),
+    smallestKernel_(GREAT)
 {}
 
 
@@ -41,15 +42,25 @@ void Foam::particleFilter::scale(const scalar dMax)
     sigma_ = dMax*widths_;
 
     // The kernel is the filter's only where it is wider than the cells: a
-    // cell spreads what it holds over its own width whatever the filter
+    // cell spreads what it holds over its own width whatever the filter.
+    // What shares a grain's volume is the cell widened by the Gaussian: per
+    // axis the width of the same variance, sqrt(h^2 + 12 sigma^2)
     vector largest(Zero);
+    smallestKernel_ = GREAT;
     const pointField& pts = mesh_.points();
     for (const labelList& cp : mesh_.cellPoints())
     {
-        boundBox bb(pts, cp, false);
-        largest = max(largest, bb.span());
+        const vector h = boundBox(pts, cp, false).span();
+        largest = max(largest, h);
+        scalar kernel = 1;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            kernel *= std::sqrt(sqr(h[d]) + 12*sqr(sigma_[d]));
+        }
+        smallestKernel_ = min(smallestKernel_, kernel);
     }
     reduce(largest, maxOp<vector>());
+    reduce(smallestKernel_, minOp<scalar>());
     for (direction d = 0; d < vector::nComponents; ++d)
     {
         if (widths_[d] > 0 && sigma_[d] < largest[d])

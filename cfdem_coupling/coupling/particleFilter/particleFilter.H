@@ -89,6 +89,10 @@ class particleFilter
         //- The standard deviations [m], set by scale()
         vector sigma_;
 
+        //- The smallest cell's volume widened by the kernel [m^3], set by
+        //  scale()
+        scalar smallestKernel_;
+
 
     // Private Member Functions
 
@@ -135,6 +139,12 @@ public:
 
         //- The standard deviations [m]
         const vector& sigma() const { return sigma_; }
+
+        //- The smallest volume a grain's volume is shared over [m^3]: of
+        //  all cells, the product over the axes of sqrt(h^2 + 12 sigma^2),
+        //  h the cell's width (the box of the cell's and the Gaussian's
+        //  variances together); set by scale() where the filter is active
+        scalar smallestKernelVolume() const { return smallestKernel_; }
         //- The sub-steps of all axes together
         label nSub() const { return nSub_[0] + nSub_[1] + nSub_[2]; }
 
