@@ -14,15 +14,15 @@ STATE_SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875,
                 0.0625, 0.5625, 0.3125, 0.8125, 0.1875, 0.6875, 0.4375, 0.9375)
 
 # The case's defaults before cells of 1 D (2 D x 2 D x 1 D cells, a DEM step of 1e-5 s, 50 DEM
-# steps per fluid step, 5 for the hindered laws: docs/bench_accuracy.md, "Result and recommended settings").
-# The Shields sweep and the coupling, skip and packed-bed benchmarks were measured with them and
-# pass them, so that a new point is comparable with the committed ones.
+# steps per fluid step, 5 for the hindered laws, no particle filter: docs/bench_accuracy.md,
+# "The former study"). The Shields sweep and the coupling, skip and packed-bed benchmarks were
+# measured with them and pass them, so that a new point is comparable with the committed ones.
 HINDERED_MODELS = ("ewy", "difelice")
 
 
 def former_defaults(model=None, couple=True):
     """Allrun's options of the former defaults (without -couple when couple is False)."""
-    args = ["-mesh", "8x4x17", "-dt", "1e-5"]
+    args = ["-mesh", "8x4x17", "-filter", "0", "-dt", "1e-5"]
     if couple:
         args += ["-couple", "5" if model in HINDERED_MODELS else "50"]
     return args

@@ -50,9 +50,16 @@ VARIANTS = {
     "filter2": [],
     # the grains read through their shares, each share's drag at its cell's velocity
     "shares": [],
+    # the case's defaults: the filter of 2 D across the flow on cells of 2 x 2 x 0.25 D
+    "layers": [],
 }
-# variant -> Allrun options beside -np, -end, -couple
-ALLRUN_OPTIONS = {"filter2": ["-filter", "2"], "shares": ["-interp", "shares"]}
+# variant -> Allrun options beside -np, -end, -couple (FORMER_CELLS unless given)
+# the cells and filter the variants were measured on (docs/bench_cost.md), the case's defaults
+# then: cubes of about 1 D without the filter; layers: the case's defaults since
+FORMER_CELLS = ["-mesh", "cubes", "-filter", "0"]
+ALLRUN_OPTIONS = {"filter2": ["-mesh", "cubes", "-filter", "2"],
+                  "shares": FORMER_CELLS + ["-interp", "shares"],
+                  "layers": ["-mesh", "layers", "-filter", "2"]}
 
 
 def edit(case, name, pattern, repl):
@@ -79,7 +86,8 @@ def run(root, variant, couple, end, skip, rnd):
     for name, pattern, repl in VARIANTS[variant]:
         edit(case, name, pattern, repl)
     bedload_runs.run_allrun(case, ["-np", "1", "-end", repr(end), "-couple", str(couple)]
-                            + ALLRUN_OPTIONS.get(variant, []), timeout=7200, check=True)
+                            + ALLRUN_OPTIONS.get(variant, FORMER_CELLS), timeout=7200,
+                            check=True)
     rec = cc.read_record(case)
     med = {p: statistics.median(rec[p][skip:]) for p in PARTS}
     with open(os.path.join(case, LOGS[0]), errors="replace") as f:

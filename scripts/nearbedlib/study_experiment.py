@@ -35,7 +35,11 @@ HEADER = ("# Laminar experiments against cases/bedload (Allrun -experiment, one 
           "corrector at relTol 0.01), one change "
           "at a time; the experiments' quantities from nearbed transport. Regenerate: nearbed "
           "study experiment\n")
-# name: (Allrun options beside the preset's, what the change is)
+# the cells and filter the variants were measured on, the case's defaults until the filter
+# across the flow on layers of 0.25 D became them: cubes of about 1 D, no filter (a variant's own
+# -mesh or -filter comes after these and replaces them)
+FORMER_CELLS = ["-mesh", "cubes", "-filter", "0"]
+# name: (Allrun options beside the preset's and FORMER_CELLS, what the change is)
 VARIANTS = {
     "A2": ([], "the preset: law A2, wet restitution 0.1, friction 0.4, cells of 1 D, no filter"),
     "standard": (["-model", "standard"], "the free sphere's drag (no wall correction)"),
@@ -112,6 +116,14 @@ VARIANTS = {
                  "the particle filter, 2 D along x and y and 1 D along z: the open channel's q "
                  "within 3 % from the cubes to cells of 0.25 D (docs/coupling.md; the "
                  "converged corrector)"),
+    "layers": (["-prel", "0", "-mesh", "layers", "-filter", "2"],
+               "the case's defaults since: the particle filter of 2 D across the flow on cells "
+               "of about 2 D x 2 D x 0.25 D (the open channel's q within 4 % of its value on "
+               "cells of 0.125 D, where it converges: docs/coupling.md; the converged corrector)"),
+    "layers-lubrication-shear": (["-prel", "0", "-mesh", "layers", "-filter", "2",
+                                  "-lubrication", "1", "-lubshear", "1"],
+                                 "the case's defaults (the filter on layers) with the squeeze and "
+                                 "shear films"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),
@@ -142,10 +154,11 @@ def variant_options(name):
 
 
 def state_arguments(experiment, variant, shift, end):
-    """Allrun's options of a state: one rank unless the variant says otherwise."""
+    """Allrun's options of a state: one rank unless the variant says otherwise, on the cells
+    and filter the study was measured on (FORMER_CELLS) unless the variant says otherwise."""
     options = variant_options(variant)
     ranks = [] if "-np" in options else ["-np", "1"]
-    args = ["-experiment", experiment] + ranks + ["-end", f"{end:g}"] + options
+    args = ["-experiment", experiment] + ranks + ["-end", f"{end:g}"] + FORMER_CELLS + options
     if shift:
         args += ["-shift", f"{shift:g}"]
     return args

@@ -32,7 +32,7 @@ from nearbedlib import bedload_runs, environment
 
 USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] "
          "[-drive gradient|slope|flowRate] [-bed bed/NAME] [-couple N] [-dt SECONDS] "
-         "[-mesh NXxNYxNZ] [-voidfraction centre|divided] [-shift D] [-filter D] "
+         "[-mesh NXxNYxNZ|layers|cubes] [-voidfraction centre|divided] [-shift D] [-filter D] "
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] [-lubcutoff C] "
@@ -64,7 +64,7 @@ def option_error(option, value, expected, usage=True):
 
 
 FILTER = ("the filter's standard deviation in grain diameters, 0 or more and below 100 "
-          "(default 0: off)")
+          "(0: off; default 2 along x and y, 0 along z)")
 ROUGHNESS = "a gap over R_eff above 0 and below the film's cut-off 0.1 (default 1e-3)"
 CUTOFF = ("the film's cut-off gap over R_eff above 0 and at most 1, where the squeeze film's law "
           "holds (default 0.1)")
@@ -112,6 +112,10 @@ BAD_OPTIONS = [
     ("-prel", "-0.1", PREL),
     ("-prel", "loose", PREL),
     ("-only", "mesh", "bed (make the bed of the settings and stop)"),
+    ("-mesh", "cube", "cells along x, y and z as NXxNYxNZ, layers (about 2 D x 2 D x 0.25 D, "
+                      "the default) or cubes (about 1 D)"),
+    ("-mesh", "16x8", "cells along x, y and z as NXxNYxNZ, layers (about 2 D x 2 D x 0.25 D, "
+                      "the default) or cubes (about 1 D)"),
     ("-filter", "-1", FILTER),
     ("-filter", "wide", FILTER),
     ("-filterheight", "100", FILTER),
@@ -127,9 +131,9 @@ def test_bad_option(case, option, value, expected):
 
 
 def test_stokeslet_needs_the_filter(case):
-    """The correction hands over in the bed only through the filter's kernel: without -filter
-    it is refused before anything runs."""
-    out = allrun(case, "-selfinduced", "stokeslet")
+    """The correction hands over in the bed only through the filter's kernel: without the filter
+    (-filter 0) it is refused before anything runs."""
+    out = allrun(case, "-selfinduced", "stokeslet", "-filter", "0")
     assert (out.returncode, out.stdout) == (1, "")
     assert out.stderr == (
         "Allrun: -selfinduced stokeslet without -filter: the correction hands over to none in "
@@ -214,7 +218,8 @@ def case_value(path, name):
     return float(m.group(1))
 
 
-def courant(case, theta, couple=25, dt=2e-5, nx=16):
+def courant(case, theta, couple=25, dt=2e-5, nx=8):
+    # nx 8: the default layers' cells of 2 D along the flow on the committed bed
     """u_max dt_f/dx of the open channel's clear-fluid profile at Theta, and u_max and dx."""
     grains, mesh = case / "DEM" / "grains.include", case / "CFD" / "system" / "blockMeshDict"
     D, rhop, rhof, g, nu = (case_value(grains, n) for n in ("D", "rhop", "rhof", "g", "nu"))
@@ -239,9 +244,10 @@ def test_courant_limit_from_the_coupling():
     assert drag_law.coupling_limit("fluid_courant") == float(COURANT_LIMIT)
 
 
-@pytest.mark.parametrize("theta", [50, 3])
+@pytest.mark.parametrize("theta", [50, 6])
 def test_unresolved_flow_is_refused(case, theta):
-    """Theta 50 (Courant 18 on the defaults, once a sigFpe) and Theta 3, just above the limit:
+    """Theta 50 (Courant 9 on the defaults' cells of 2 D along the flow, 18 on the cubes of 1 D,
+    once a sigFpe) and Theta 6, just above the limit:
     the suggested -couple is the largest that keeps the number at the limit."""
     co, umax, dx = courant(case, theta)
     assert co > COURANT_LIMIT

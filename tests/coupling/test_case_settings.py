@@ -143,7 +143,8 @@ def written(case, *args, env, timeout=600):
     """Allrun's output and the run's parameters (run { ... } of runParameters) and the DEM's
     variables (demVariables of couplingProperties, expanded by foamDictionary)."""
     out = allrun(case, *args, env=env, timeout=timeout)
-    assert out.returncode == 1 and out.stderr.startswith("Allrun: blockMesh failed"), \
+    errors = [line for line in out.stderr.splitlines() if not line.startswith("Allrun: warning:")]
+    assert out.returncode == 1 and errors[0].startswith("Allrun: blockMesh failed"), \
         out.stdout[-3000:] + out.stderr
     text = (case / "CFD" / "constant" / "runParameters").read_text()
     body = re.search(r"^run\s*\{(.*?)^\}", text, re.M | re.S).group(1)
@@ -184,8 +185,10 @@ def default_bed_void_fraction():
 
 
 def test_defaults_unchanged(tmp_path, no_mesh):
-    """Without options: the committed bed, 25 DEM steps of 2e-5 s (A2), cells of 1 D, the
-    dictionaries Allrun edits unchanged."""
+    """Without options: the committed bed, 25 DEM steps of 2e-5 s (A2), the layers of 2 D x 2 D
+    x 0.25 D through the filter of 2 D across the flow, where the transport rate was shown to
+    converge (docs/coupling.md, "Measured: the coupled answer against the cells"), no warning,
+    the dictionaries Allrun edits unchanged."""
     case = copy(tmp_path)
     before = {p: (case / "CFD" / p).read_bytes()
               for p in ("system/blockMeshDict", "constant/transportProperties")}
@@ -193,8 +196,10 @@ def test_defaults_unchanged(tmp_path, no_mesh):
     assert {k: run[k] for k in ("theta", "model", "bed", "couple", "dt", "deltaT", "nx", "ny",
                                 "nz", "D", "rhop", "rhof", "nu", "Reb", "endTime")} == {
         "theta": "0.3", "model": "A2", "bed": "bed/small", "couple": "25", "dt": "2e-5",
-        "deltaT": "0.0005", "nx": "16", "ny": "8", "nz": "17", "D": "0.001", "rhop": "2500",
+        "deltaT": "0.0005", "nx": "8", "ny": "4", "nz": "68", "D": "0.001", "rhop": "2500",
         "rhof": "1000", "nu": "1e-4", "Reb": "0", "endTime": "12"}
+    assert (run["filterWidth"], run["filterHeight"]) == ("2", "0")
+    assert "Allrun: warning" not in out.stderr
     assert float(run["f"]) == pytest.approx(0.44086576, rel=1e-8)   # Theta 0.3 over bed/small
     assert {p: (case / "CFD" / p).read_bytes() for p in before} == before
     n, relaxation = hand_couple("A2", 1e-3, 2500, 1000, 1e-4, 2e-5, default_bed_void_fraction())
@@ -283,8 +288,8 @@ def test_fluid_of_ga_and_s_and_flow_rate_of_reb(tmp_path, no_mesh):
 
 def test_bed_made_under_its_name(tmp_path, no_mesh):
     """Grains of another density on a thin bed: DEM/makebed makes bed/D0.001_rhop2600_bed3_depth4
-    with every grain at 2600 kg/m^3, the mesh's box follows it (H = 7 D, cubes of 1 D); a
-    second run reuses it."""
+    with every grain at 2600 kg/m^3, the mesh's box follows it (H = 7 D: the default layers of
+    2 D x 2 D x 0.25 D, 8 x 4 x 28; -mesh cubes: 16 x 8 x 7 of 1 D); a second run reuses it."""
     case = copy(tmp_path)
     out, run, _ = written(case, "-rhop", "2600", "-bedheight", "3", "-depth", "4", "-np", "1",
                           env=no_mesh)
@@ -294,12 +299,17 @@ def test_bed_made_under_its_name(tmp_path, no_mesh):
     assert set(data["density"]) == {2600.0}
     assert data["box"][2][1] - data["box"][2][0] == pytest.approx(7e-3)
     assert (case / "DEM" / f"{name}.include").exists()
-    assert (run["nx"], run["ny"], run["nz"]) == ("16", "8", "7")
+    assert (run["nx"], run["ny"], run["nz"]) == ("8", "4", "28")
+    assert "Allrun: warning" not in out.stderr
     mesh = (case / "CFD" / "system" / "blockMeshDict").read_text()
     assert re.search(r"^H\s+0\.007;", mesh, re.M)
-    out, _, _ = written(case, "-rhop", "2600", "-bedheight", "3", "-depth", "4", "-np", "1",
-                        env=no_mesh)
+    out, run, _ = written(case, "-rhop", "2600", "-bedheight", "3", "-depth", "4", "-np", "1",
+                          "-mesh", "cubes", env=no_mesh)
     assert f"makebed: {name}.data and {name}.include exist" in out.stdout
+    assert (run["nx"], run["ny"], run["nz"]) == ("16", "8", "7")
+    # through the filter on cells of 1 D along z: outside what was shown to converge
+    assert out.stderr.startswith("Allrun: warning: cells of 1 D along z: through the filter the "
+                                 "transport rate converges on cells of 0.25 D and thinner")
 
 
 def test_preset_parameters(tmp_path, no_mesh):
@@ -352,3 +362,13 @@ def test_preset_runs(tmp_path):
     assert (case / "CFD" / "0.02").is_dir() and (case / "CFD" / "0.04").is_dir()
     run = (case / "CFD" / "constant" / "runParameters").read_text()
     assert re.search(r"^\s*Reb\s+1\.01;", run, re.M) and re.search(r"^\s*endTime\s+0\.04;", run, re.M)
+
+
+def test_without_the_filter_it_warns(tmp_path, no_mesh):
+    """Without the filter the transport rate was shown to depend on the cells (docs/coupling.md,
+    "Measured: the coupled answer against the cells"): Allrun says so, and runs."""
+    case = copy(tmp_path)
+    out, run, _ = written(case, "-np", "1", "-filter", "0", env=no_mesh)
+    assert run["filterWidth"] == "0"
+    assert out.stderr.startswith("Allrun: warning: -filter 0: without the coupling's filter the "
+                                 "transport rate depends on the cells")

@@ -116,10 +116,11 @@ def test_filter_conserves_and_spreads(tmp_path):
     assert smooth.max() < 0.9 * sharp.max()
     assert np.count_nonzero(smooth > 1e-6 * smooth.max()) > np.count_nonzero(sharp)
     assert "filter: " in out.stdout
-    # sigma 1 mm on cells of 2.5 mm: the cells, not the filter, set the kernel, and it says so
+    # sigma 1 mm on cells of 2.5 mm: the cell's variance h^2/12 is half the filter's sigma^2;
+    # the cells, not the filter, set the kernel, and it says so
     for axis in "xyz":
-        assert (f"the filter's standard deviation along {axis}, 0.001 m, is below the largest "
-                f"cell's width 0.0025 m: there the cells, not the filter, set the kernel"
+        assert (f"the filter's standard deviation along {axis}, 0.001 m, is below half the "
+                f"largest cell's width 0.0025 m: there the cells, not the filter, set the kernel"
                 in " ".join(out.stdout.split()))
 
 
@@ -146,6 +147,9 @@ def test_thin_cells_warn_without_the_filter_and_not_through_it(tmp_path):
     shown = out["filtered"].split("kernel/particle volume ")[1].split()[0]
     assert abs(float(shown) / kernel - 1) < 1e-6
     assert "particle volumes: the void fraction follows the mesh" not in out["filtered"]
+    # sigma 2 mm on cells of 2.5 mm across: the cell's variance h^2/12 is 13 % of sigma^2, the
+    # filter sets the kernel (the case's default, 2 D on cells of 2 D, is the same)
+    assert "is below half the largest cell's width" not in out["filtered"]
 
 
 def test_cells_taller_than_a_grain_along_gravity_warn(tmp_path):

@@ -43,8 +43,10 @@ def test_run_allrun_check(tmp_path):
 
 def test_former_defaults_are_those_of_the_committed_measurements():
     """The sweep and the benchmarks' committed rows ran on 2 D x 2 D x 1 D cells, a DEM step of
-    1e-5 s and 50 DEM steps per fluid step (5 for the hindered laws): docs/validation.md."""
-    assert bedload_runs.former_defaults("A2") == ["-mesh", "8x4x17", "-dt", "1e-5",
-                                                  "-couple", "50"]
+    1e-5 s and 50 DEM steps per fluid step (5 for the hindered laws), without the particle
+    filter (the case's default since): docs/validation.md."""
+    assert bedload_runs.former_defaults("A2") == ["-mesh", "8x4x17", "-filter", "0", "-dt",
+                                                  "1e-5", "-couple", "50"]
     assert bedload_runs.former_defaults("difelice")[-2:] == ["-couple", "5"]
-    assert bedload_runs.former_defaults(couple=False) == ["-mesh", "8x4x17", "-dt", "1e-5"]
+    assert bedload_runs.former_defaults(couple=False) == ["-mesh", "8x4x17", "-filter", "0",
+                                                          "-dt", "1e-5"]

@@ -65,6 +65,22 @@ def test_state_arguments_are_the_presets_with_one_change():
     assert "-shift" not in se.state_arguments("aussillous2013-A9", "A2", 0, 12)
 
 
+def last_option(args, name):
+    """The value Allrun takes: its options are read in order, a later one replacing."""
+    return [args[k + 1] for k, a in enumerate(args) if a == name][-1]
+
+
+def test_variants_keep_the_cells_they_were_measured_on():
+    """The ledger's variants ran on cubes of 1 D without the filter, the case's defaults then:
+    they keep them now that the defaults are the filter on layers; a variant's own cells win."""
+    a2 = se.state_arguments("aussillous2013-A9", "A2", 0, 12)
+    assert last_option(a2, "-mesh") == "cubes" and last_option(a2, "-filter") == "0"
+    assert last_option(se.state_arguments("aussillous2013-A9", "cells-z2", 0, 12),
+                       "-mesh") == "16x8x45"
+    layers = se.state_arguments("aussillous2013-A9", "layers", 0, 12)
+    assert last_option(layers, "-mesh") == "layers" and last_option(layers, "-filter") == "2"
+
+
 def test_states_run_on_one_rank_unless_the_variant_says():
     one = se.state_arguments("aussillous2013-A9", "converged", 0, 12)
     two = se.state_arguments("aussillous2013-A9", "converged-np2", 0, 12)

@@ -44,7 +44,9 @@ void Foam::particleFilter::scale(const scalar dMax)
     // The kernel is the filter's only where it is wider than the cells: a
     // cell spreads what it holds over its own width whatever the filter.
     // What shares a grain's volume is the cell widened by the Gaussian: per
-    // axis the width of the same variance, sqrt(h^2 + 12 sigma^2)
+    // axis the variance h^2/12 + sigma^2, of the width sqrt(h^2 + 12 sigma^2).
+    // Below sigma = h/2 the cell's part h^2/12 is more than a third of the
+    // filter's
     vector largest(Zero);
     smallestKernel_ = GREAT;
     const pointField& pts = mesh_.points();
@@ -63,14 +65,15 @@ void Foam::particleFilter::scale(const scalar dMax)
     reduce(smallestKernel_, minOp<scalar>());
     for (direction d = 0; d < vector::nComponents; ++d)
     {
-        if (widths_[d] > 0 && sigma_[d] < largest[d])
+        if (widths_[d] > 0 && sigma_[d] < 0.5*largest[d])
         {
             WarningInFunction
                 << "the filter's standard deviation along "
                 << vector::componentNames[d] << ", " << nearbed::g6(sigma_[d]).c_str()
-                << " m, is below the largest cell's width "
-                << nearbed::g6(largest[d]).c_str() << " m: there the cells, not the filter, set the kernel "
-                << "(docs/coupling.md, \"The particle filter\")" << endl;
+                << " m, is below half the largest cell's width "
+                << nearbed::g6(largest[d]).c_str() << " m: there the cells, not the filter, set "
+                << "the kernel (its variance is the cell's h^2/12 and the filter's sigma^2: "
+                << "docs/coupling.md, \"The particle filter\")" << endl;
         }
     }
     const vector halfVariance = 0.5*cmptMultiply(sigma_, sigma_);
