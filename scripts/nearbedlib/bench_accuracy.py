@@ -1,7 +1,14 @@
 """Run time against error (`nearbed bench accuracy`): the coupled bedload case (transport rate)
-and one fixed sphere near the bed (drag force), each against a reference run with the finest
-settings, over the coupling interval, the cells per diameter, the DEM time step, the
-void-fraction model and the drag model.
+and one fixed sphere near the bed (drag force), each against a reference, over the cells, the
+particle filter's width, the coupling interval, the DEM time step and the drag model.
+
+The bedload reference is the converged answer: the filter of 2 D across the flow on cells of
+1 D x 1 D x 0.125 D at a fluid step of 2e-4 s, where the transport rate stops moving with the
+cells (docs/coupling.md, "Measured: the coupled answer against the cells"), not the finest
+settings that happen to be affordable. A run of the same Allrun options made by `nearbed study
+filter` is the same run: its folder linked into the benchmark's (`--keep`) is taken as it is.
+The former study (without the filter, against the cubes of 1 D at the finest steps) is the
+ledger data/bench_accuracy_former_runs.csv (`--runs ... --report`).
 
 Bedload. Every run is the case's own `Allrun` on one rank (`-np 1`: the solver's CPU time is
 then the whole cost, and no rank spins in MPI waiting for a descheduled partner on a shared
@@ -56,14 +63,12 @@ SHIFTS = bedload_runs.STATE_SHIFTS     # the initial states of --states N
 TOLERANCE = 0.05        # the error criterion of the issue: within 5 % of the reference
 COVERAGE = 2.0          # an error is resolved against TOLERANCE at this many standard errors
 
-# Allrun's defaults (cases/bedload/Allrun): an option is passed only where a setting differs,
-# so the default setting is the case's default run exactly
-ALLRUN_DEFAULTS = {"couple": 25, "dt": 2e-5, "mesh": "16x8x17", "voidfraction": "divided",
-                   "model": "A2"}
-# the base that the axes vary one factor at a time: the case's former defaults (cells of
-# 2 D x 2 D x 1 D, a DEM step of tHertz/29, a fluid step of 50 DEM steps), which the
-# benchmark found 9 % above the reference and replaced by the combination `default`
-BASE = {"couple": 50, "dt": 1e-5, "mesh": "8x4x17"}
+# Allrun's defaults on the committed bed (cases/bedload/Allrun: -mesh layers, -filter 2, the
+# coupling interval chosen for A2). The cells and the filter are always passed (as `nearbed
+# study filter` passes them, so that its runs are this benchmark's); the others only where a
+# setting differs, so that the default setting is the case's default run
+ALLRUN_DEFAULTS = {"couple": 25, "dt": 2e-5, "mesh": "8x4x68", "filter": 2.0,
+                   "voidfraction": "divided", "model": "A2"}
 BOX_D = (16, 8, 17)     # the case's box in grain diameters (blockMeshDict, D = 1 mm)
 
 
@@ -79,43 +84,38 @@ class Setting:
         return self.options.get(name, ALLRUN_DEFAULTS.get(name))
 
 
+STATES = (0.0, 0.5)      # the initial states of a setting unless it says otherwise
+
+
 def bedload_settings():
-    """The reference (the finest settings that the budget allows: cells of 1 D, a DEM step of
-    tHertz/57, a fluid step of 10 DEM steps, dt_f/tau_p = 0.036), the case's defaults (cells
-    of 1 D, tHertz/14, 25 DEM steps: dt_f = 5e-4 s), the base (the former defaults), one axis
-    at a time from the base, the combination `fast`, and the defaults on cells of half their
-    height. The DEM-step axis keeps the base's fluid step (5e-4 s), the coupling-interval axis
-    its DEM step (1e-5 s)."""
-    def base(label, axis, shifts=(0.0,), **change):
-        return Setting(label, axis, dict(BASE, **change), shifts)
+    """The reference (the converged answer: the filter of 2 D across on cells of 1 x 1 x 0.125 D,
+    10 DEM steps per fluid step: dt_f = 2e-4 s), the case's defaults (the filter on cells of
+    2 x 2 x 0.25 D, 25 DEM steps of tHertz/14: dt_f = 5e-4 s), the former defaults (cubes of
+    1 D without the filter), one factor at a time from the defaults: the cells, the filter's
+    width, the coupling interval, the DEM step at the same fluid step, the drag law."""
+    def vary(label, axis, shifts=STATES, **change):
+        return Setting(label, axis, change, shifts)
 
-    def dem(dt):
-        return base(f"dt{dt:g}", "DEM time step", dt=dt, couple=round(5e-4 / dt))
-
-    def couple(n):
-        return base(f"couple{n}", "coupling interval", couple=n)
-
-    def mesh(m):
-        return base(f"mesh{m}", "cells per diameter", mesh=m)
-    # in the order they run: the reference, the defaults and the base, the combination of
-    # twice the DEM step and twice the fluid step of the base, then roughly by cost
-    return [Setting("reference", "reference",
-                    {"couple": 10, "dt": 5e-6, "mesh": "16x8x17"}, (0.0, 0.5)),
-            Setting("default", "default", {}, (0.0, 0.5)),
-            base("base", "base", (0.0, 0.5)),
-            base("fast", "combination", (0.0, 0.5), dt=2e-5),
-            couple(100), dem(5e-5), dem(2e-5), mesh("5x3x6"), mesh("8x4x9"),
-            # centre needs cells of 10 grain volumes (Allrun): against divided on those cells
-            base("centre", "void fraction", voidfraction="centre", mesh="8x4x9"),
-            base("standard", "drag model", model="standard"),
-            couple(25), mesh("16x8x17"), couple(10), dem(5e-6), couple(5), couple(1),
-            # the defaults' cells halved in height (0.95 grain volumes): is q converged in the
-            # cells of the reference and of the defaults?
-            Setting("mesh16x8x34", "cells per diameter", {"mesh": "16x8x34"})]
+    def mesh(m, shifts=STATES, **change):
+        return vary(f"mesh{m}", "cells", shifts, mesh=m, **change)
+    # in the order they run: the reference and the defaults, then by axis
+    return [vary("reference", "reference", mesh="16x8x136", couple=10),
+            vary("default", "default", (0.0, 0.5, 0.25, 0.75)),
+            vary("cubes", "former default", mesh="16x8x17", filter=0.0),
+            vary("unfiltered", "filter width", filter=0.0),
+            vary("filter1", "filter width", filter=1.0),
+            vary("filter3", "filter width", filter=3.0),
+            vary("couple10", "coupling interval", couple=10),
+            # its first two states differed by 12 %: two more
+            vary("dt1e-05", "DEM time step", (0.0, 0.5, 0.25, 0.75), dt=1e-5, couple=50),
+            vary("standard", "drag model", model="standard"),
+            mesh("8x4x136", couple=10), mesh("16x8x68"),
+            mesh("8x4x34", (0.0, 0.5, 0.25, 0.75)), mesh("8x4x17", (0.5, 0.0)), mesh("16x8x17")]
 
 
-AXES = ("reference", "default", "base", "coupling interval", "DEM time step",
-        "cells per diameter", "void fraction", "drag model", "combination")
+AXES = ("reference", "default", "former default", "base", "cells", "cells per diameter",
+        "filter width", "coupling interval", "DEM time step", "void fraction", "drag model",
+        "combination")
 
 
 def by_axis(summaries):
@@ -132,8 +132,9 @@ def quick_bedload_settings():
 
 
 def allrun_arguments(setting, shift, end):
-    args = ["-np", "1", "-end", f"{end:g}"]
-    for name in ("couple", "dt", "mesh", "voidfraction", "model"):
+    args = ["-np", "1", "-end", f"{end:g}", "-mesh", setting.value("mesh"),
+            "-filter", f"{setting.value('filter'):g}"]
+    for name in ("couple", "dt", "voidfraction", "model"):
         if setting.value(name) != ALLRUN_DEFAULTS[name]:
             args += [f"-{name}", f"{setting.value(name):g}" if name == "dt" else
                      str(setting.value(name))]
@@ -186,7 +187,7 @@ def pareto_front(costs, errors):
 
 # --------------------------------------------------------------------------- the ledger
 
-RUN_COLUMNS = ["kind", "label", "axis", "shift", "point", "couple", "dt", "mesh", "cells_h",
+RUN_COLUMNS = ["kind", "label", "axis", "shift", "point", "couple", "dt", "mesh", "filter", "cells_h",
                "cells_z", "voidfraction", "model", "end_s", "value", "value_error",
                "steady_from_s", "reference_value", "cpu_s", "wall_s", "case"]
 
@@ -201,6 +202,8 @@ def read_ledger(path):
                   "steady_from_s", "reference_value", "cpu_s", "wall_s"):
             r[k] = float(r[k]) if r[k] not in ("", "nan", "None") else math.nan
         r["couple"] = int(r["couple"])
+        # the filter's width [D]; rows of the former study (no such column) ran without it
+        r["filter"] = float(r.get("filter") or 0.0)
     return rows
 
 
@@ -266,14 +269,25 @@ def bedload_state(root, setting, shift, end):
                           shift, resume=False)
 
 
+def coupling_interval_run(case):
+    """The DEM steps per fluid step a finished run of the case used (its runParameters):
+    Allrun chooses them from the law where -couple is not given (38 for standard, 25 for A2)."""
+    with open(os.path.join(case, "CFD", "constant", "runParameters")) as f:
+        found = re.search(r"^\s*couple\s+(\d+);", f.read(), re.M)
+    if not found:
+        raise RuntimeError(f"{case}: no couple in CFD/constant/runParameters")
+    return int(found.group(1))
+
+
 def bedload_row(root, setting, shift, end, case):
-    """The ledger row of a finished run in case."""
+    """The ledger row of a finished run in case (the coupling interval the run used)."""
     s, cpu, wall = finished_run(case)
     ch, cz = cells_per_diameter(setting.value("mesh"))
     err = s.get("q_uncertainty")
     return dict(kind="bedload", label=setting.label, axis=setting.axis, shift=shift, point="",
-                couple=setting.value("couple"), dt=setting.value("dt"),
-                mesh=setting.value("mesh"), cells_h=ch, cells_z=cz,
+                couple=coupling_interval_run(case), dt=setting.value("dt"),
+                mesh=setting.value("mesh"), filter=setting.value("filter"), cells_h=ch,
+                cells_z=cz,
                 voidfraction=setting.value("voidfraction"), model=setting.value("model"),
                 end_s=end, value=s["q"], value_error=math.nan if err is None else err,
                 steady_from_s=s.get("steady_from_s") or math.nan, reference_value=math.nan,
@@ -445,7 +459,7 @@ def summarise_fixed(rows):
     return out
 
 
-TABLE_COLUMNS = ["kind", "label", "axis", "couple", "dt", "mesh", "cells_h", "cells_z",
+TABLE_COLUMNS = ["kind", "label", "axis", "couple", "dt", "mesh", "filter", "cells_h", "cells_z",
                  "voidfraction", "model", "runs", "simulated_s", "value", "value_error",
                  "chi2", "error", "error_uncertainty", "verdict", "error_resolved",
                  "max_error", "cpu_per_s", "wall_per_s", "speedup_cpu", "speedup_wall"]
@@ -456,7 +470,8 @@ def table_rows(summaries):
     for s in summaries:
         r = s.runs[0]
         out.append(dict(kind=s.kind, label=s.label, axis=s.axis, couple=r["couple"], dt=r["dt"],
-                        mesh=r["mesh"], cells_h=r["cells_h"], cells_z=r["cells_z"],
+                        mesh=r["mesh"], filter=r.get("filter", 0.0), cells_h=r["cells_h"],
+                        cells_z=r["cells_z"],
                         voidfraction=r["voidfraction"], model=r["model"], runs=len(s.runs),
                         simulated_s=sum(x["end_s"] for x in s.runs), value=s.value,
                         value_error=s.value_error, chi2=s.chi2, error=s.error,
@@ -489,10 +504,10 @@ def markdown(summaries):
     lines = []
     bed = [s for s in summaries if s.kind == "bedload"]
     if bed:
-        lines += ["| setting | axis | couple | dt [s] | mesh | void fraction | model | runs | "
-                  "q [m^2/s] | error vs reference | verdict (5 %, 2 sigma) | CPU s / s | "
-                  "wall s / s | speed-up CPU | speed-up wall |",
-                  "|---|---|---:|---:|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|"]
+        lines += ["| setting | axis | couple | dt [s] | mesh | filter [D] | void fraction | "
+                  "model | runs | q [m^2/s] | error vs reference | verdict (5 %, 2 sigma) | "
+                  "CPU s / s | wall s / s | speed-up CPU | speed-up wall |",
+                  "|---|---|---:|---:|---|---:|---|---|---:|---:|---:|---|---:|---:|---:|---:|"]
         for s in bed:
             r = s.runs[0]
             q = (f"{s.value:.4e} +- {s.value_error:.1e}" if math.isfinite(s.value_error)
@@ -502,7 +517,8 @@ def markdown(summaries):
             e = (f"{_pct(s.error)} +- {100 * s.error_uncertainty:.1f} %"
                  if math.isfinite(s.error_uncertainty) else _pct(s.error))
             lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "
-                         f"{r['voidfraction']} | {r['model']} | {len(s.runs)} | {q} | {e} | "
+                         f"{r.get('filter', 0.0):g} | {r['voidfraction']} | {r['model']} | "
+                         f"{len(s.runs)} | {q} | {e} | "
                          f"{s.verdict} | {s.cpu_per_s:.1f} | {s.wall_per_s:.1f} | "
                          f"{s.speedup_cpu:.2f} | {s.speedup_wall:.2f} |")
     fixed = [s for s in summaries if s.kind == "fixed"]
@@ -526,15 +542,16 @@ def markdown(summaries):
 
 def cost_markdown(summaries):
     """The bedload settings' cost alone (the table of short runs, whose q is not the answer)."""
-    lines = ["| setting | axis | couple | DEM dt [s] | mesh | void fraction | model | CPU s / "
-             "simulated s | speed-up over the reference (CPU) |",
-             "|---|---|---:|---:|---|---|---|---:|---:|"]
+    lines = ["| setting | axis | couple | DEM dt [s] | mesh | filter [D] | void fraction | model "
+             "| CPU s / simulated s | speed-up over the reference (CPU) |",
+             "|---|---|---:|---:|---|---:|---|---|---:|---:|"]
     for s in summaries:
         if s.kind != "bedload":
             continue
         r = s.runs[0]
         lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "
-                     f"{r['voidfraction']} | {r['model']} | {s.cpu_per_s:.1f} | "
+                     f"{r.get('filter', 0.0):g} | {r['voidfraction']} | {r['model']} | "
+                     f"{s.cpu_per_s:.1f} | "
                      f"{s.speedup_cpu:.2f} |")
     return "\n".join(lines)
 
@@ -660,7 +677,7 @@ def cmd_accuracy(args):
     ledger_path = args.runs or os.path.join(out_dir, "bench_accuracy_runs.csv")
     table_path = args.out or os.path.join(out_dir, "bench_accuracy.csv")
     plot_path = args.plot or os.path.join(out_dir, "bench_accuracy.png")
-    end = args.end if args.end is not None else (0.02 if quick else 15.0)
+    end = args.end if args.end is not None else (0.02 if quick else 10.0)
     parts = ("bedload", "fixed") if args.part == "both" else (args.part,)
     bed = quick_bedload_settings() if quick else bedload_settings()
     fixed = quick_fixed_settings() if quick else fixed_settings()
@@ -766,12 +783,12 @@ def add_arguments(p):
                    help="only these settings (labels of the table; the reference is needed "
                         "for the errors)")
     p.add_argument("--end", type=float, default=None,
-                   help="simulated seconds per bedload run (default 15: the steady state "
-                        "starts after about 3 s)")
+                   help="simulated seconds per bedload run (default 10, the records of "
+                        "nearbed study filter: the steady state starts within about 2 s)")
     p.add_argument("--states", type=int, choices=range(1, len(SHIFTS) + 1), metavar="N",
                    help="initial states per bedload setting, the bed shifted by "
-                        f"{', '.join(f'{x:g}' for x in SHIFTS)} D (default: 2 for the reference, "
-                        "the defaults and the candidate, 1 for the others)")
+                        f"{', '.join(f'{x:g}' for x in SHIFTS)} D (default: each setting's, "
+                        "2 to 4)")
     p.add_argument("--points", nargs="+", metavar="H:RE",
                    help="h/D:Re_p points of the fixed sphere (default 0.52:1 1:1 2.5:1 5:1)")
     p.add_argument("--jobs", type=int, default=2,

@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from nearbedlib import bedload_runs, case_settings, environment
+from nearbedlib import case_settings, environment, study_filter
 from nearbedlib import bench_accuracy as ba
 
 
@@ -94,9 +94,9 @@ def test_pareto_front():
 
 def row(label, value, error, cpu, wall, end=15.0, axis="x", shift=0.0):
     return dict(kind="bedload", label=label, axis=axis, shift=shift, point="", couple=50,
-                dt=1e-5, mesh="8x4x17", cells_h=0.5, cells_z=1.0, voidfraction="divided",
-                model="A2", end_s=end, value=value, value_error=error, steady_from_s=3.0,
-                reference_value=math.nan, cpu_s=cpu, wall_s=wall, case="")
+                dt=1e-5, mesh="8x4x17", filter=2.0, cells_h=0.5, cells_z=1.0,
+                voidfraction="divided", model="A2", end_s=end, value=value, value_error=error,
+                steady_from_s=3.0, reference_value=math.nan, cpu_s=cpu, wall_s=wall, case="")
 
 
 def test_summarise_bedload():
@@ -156,32 +156,42 @@ def test_fastest_within():
 
 
 def test_allrun_arguments():
+    """The cells and the filter always, as `nearbed study filter` passes them (its runs are
+    the benchmark's: study_filter.bedload_arguments); the rest only where it differs."""
     default = ba.Setting("default", "default", {})
-    assert ba.allrun_arguments(default, 0.0, 15) == ["-np", "1", "-end", "15"]
+    assert ba.allrun_arguments(default, 0.0, 15) == ["-np", "1", "-end", "15", "-mesh", "8x4x68",
+                                                     "-filter", "2"]
     dt = ba.Setting("dt5e-06", "DEM time step", {"dt": 5e-6, "couple": 100})
-    assert ba.allrun_arguments(dt, 0.5, 12.5) == ["-np", "1", "-end", "12.5", "-couple", "100",
-                                                  "-dt", "5e-06", "-shift", "0.5"]
-    # a value equal to Allrun's default is not passed: the run is the case's default run
-    same = ba.Setting("same", "x", {"couple": 25, "mesh": "16x8x17", "model": "A2"})
-    assert ba.allrun_arguments(same, 0.0, 6) == ["-np", "1", "-end", "6"]
-    mesh = ba.Setting("m", "x", {"mesh": "8x4x9", "voidfraction": "centre", "model": "ewy"})
-    assert ba.allrun_arguments(mesh, 0.0, 6)[4:] == ["-mesh", "8x4x9", "-voidfraction",
-                                                     "centre", "-model", "ewy"]
-    # the axes vary the base (the former defaults) one factor at a time: all three passed
-    couple = next(s for s in ba.bedload_settings() if s.label == "couple100")
-    assert ba.allrun_arguments(couple, 0.0, 6)[4:] == ["-couple", "100", "-dt", "1e-05",
-                                                       "-mesh", "8x4x17"]
+    assert ba.allrun_arguments(dt, 0.5, 12.5)[8:] == ["-couple", "100", "-dt", "5e-06",
+                                                      "-shift", "0.5"]
+    same = ba.Setting("same", "x", {"couple": 25, "model": "A2"})
+    assert ba.allrun_arguments(same, 0.0, 6) == ba.allrun_arguments(default, 0.0, 6)
+    mesh = ba.Setting("m", "x", {"mesh": "8x4x9", "filter": 0.0, "voidfraction": "centre",
+                                 "model": "ewy"})
+    assert ba.allrun_arguments(mesh, 0.0, 6)[4:] == ["-mesh", "8x4x9", "-filter", "0",
+                                                     "-voidfraction", "centre", "-model", "ewy"]
+    for s in ba.bedload_settings():
+        for shift in s.shifts:
+            if s.value("dt") == ba.ALLRUN_DEFAULTS["dt"] and s.value("model") == "A2":
+                couple = s.value("couple")
+                assert ba.allrun_arguments(s, shift, 10) == study_filter.bedload_arguments(
+                    s.value("filter"), 0.0, s.value("mesh"), shift, 10,
+                    None if couple == ba.ALLRUN_DEFAULTS["couple"] else couple)
 
 
 def test_allrun_defaults_are_the_cases():
     """ALLRUN_DEFAULTS is what cases/bedload/Allrun runs without options (its defaults line and
-    its coupling interval for A2), and bedload_runs.former_defaults is the base of the axes."""
+    its coupling interval for A2; its layers on the committed bed's box: 2 D x 2 D x 0.25 D)."""
     allrun = open(os.path.join(environment.CASES, "bedload", "Allrun")).read()
     line = re.search(r"^couple=\"\"; dt=(\S+); mesh=(\S+); voidfraction=(\w+);", allrun, re.M)
     assert line, "the defaults line of cases/bedload/Allrun"
     assert float(line.group(1)) == ba.ALLRUN_DEFAULTS["dt"]
-    assert line.group(2) == ba.ALLRUN_DEFAULTS["mesh"]
+    assert line.group(2) == "layers"
+    assert ba.ALLRUN_DEFAULTS["mesh"] == "x".join(str(round(n)) for n in (
+        ba.BOX_D[0] / 2, ba.BOX_D[1] / 2, ba.BOX_D[2] * 4))
     assert line.group(3) == ba.ALLRUN_DEFAULTS["voidfraction"]
+    line = re.search(r"^filterwidth=(\S+); filterheight=(\S+)$", allrun, re.M)
+    assert float(line.group(1)) == ba.ALLRUN_DEFAULTS["filter"] and float(line.group(2)) == 0
     assert re.search(r"^theta=.*; model=A2;", allrun, re.M)
     # the coupling interval Allrun chooses for A2 on its default grains and bed
     assert "nearbed couple-interval --model \"$model\"" in allrun
@@ -195,11 +205,6 @@ def test_allrun_defaults_are_the_cases():
         "A2", value(grains, "D"), value(grains, "rhop"), value(grains, "rhof"),
         value(grains, "nu"), ba.ALLRUN_DEFAULTS["dt"], 1 - value(bed, "bed_phi"))[0]
     assert n == ba.ALLRUN_DEFAULTS["couple"]
-    former = bedload_runs.former_defaults("A2")
-    assert former[:3] == ["-mesh", ba.BASE["mesh"], "-dt"] and former[4] == "-couple"
-    assert float(former[3]) == ba.BASE["dt"] and int(former[5]) == ba.BASE["couple"]
-    assert bedload_runs.former_defaults("ewy")[-1] == "5"
-    assert "-couple" not in bedload_runs.former_defaults("A2", couple=False)
 
 
 def test_cells_per_diameter():
@@ -227,6 +232,7 @@ def test_ledger_round_trip(tmp_path):
     assert [r["label"] for r in rows] == ["reference", "fast"]
     assert math.isnan(rows[0]["value_error"]) and rows[1]["value_error"] == pytest.approx(3e-8)
     assert rows[1]["couple"] == 50 and rows[1]["cpu_s"] == pytest.approx(2.0)
+    assert rows[1]["filter"] == 2.0
     assert ba.Ledger(str(path)).keys() == {("bedload", "reference", 0.0, "", 15.0),
                                            ("bedload", "fast", 0.5, "", 15.0)}
     assert ba.read_ledger(str(tmp_path / "none.csv")) == []
@@ -266,6 +272,19 @@ def test_solver_times_leave_out_the_start_up(tmp_path):
     log.write_text("Time = 0.0005\n\nExecutionTime = 2.5 s  ClockTime = 3 s\n")
     with pytest.raises(RuntimeError, match="fewer than two"):
         ba.solver_times(str(log))
+
+
+def test_the_row_takes_the_coupling_interval_the_run_used(tmp_path):
+    """Without -couple Allrun chooses the interval from the law (38 DEM steps for standard on the
+    committed bed): the ledger holds what the run's parameters say, not the setting's default."""
+    (tmp_path / "CFD" / "constant").mkdir(parents=True)
+    (tmp_path / "CFD" / "constant" / "runParameters").write_text(
+        "run\n{\n    couple          38;             // DEM steps per fluid step\n"
+        "    deltaT          0.00076;\n}\n")
+    assert ba.coupling_interval_run(str(tmp_path)) == 38
+    (tmp_path / "CFD" / "constant" / "runParameters").write_text("run\n{\n}\n")
+    with pytest.raises(RuntimeError, match="no couple"):
+        ba.coupling_interval_run(str(tmp_path))
 
 
 def test_fastest_within_not_slower_than_the_reference():
