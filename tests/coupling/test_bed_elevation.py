@@ -3,14 +3,19 @@ fraction of the cells) against fix nearbed/drag's `bed particles` (from the grai
 bed, the saved bed of cases/bedload: both find where the solid fraction of 2 D wide columns
 falls through 0.3 (nearbed_bed_surface.h). Probe grains 7 D above the bed read both at 32
 points: their h/D with `bed particles`, their nearbed_zbed in the coupled run. The fluid side
-resolves the profile on layers of cells 1 D high, the grains' side on slabs of D/10: they agree
-within a fifth of a diameter, and on the mean surface within D/20."""
+resolves the profile on layers of cells, the grains' side on slabs of D/10. On the cubes of 1 D
+without the particle filter (the columns of the two the same) they agree within a fifth of a
+diameter, and on the mean surface within D/20. On the case's defaults (the filter of 2 D across
+the flow on layers of 0.25 D) the fluid side's columns are the filter's, wider than the grains'
+2 D: the points differ by more, the mean surface, which a filter that conserves each layer's
+solid volume leaves where it was, within D/20 still."""
 import os
 import re
 import shutil
 import subprocess
 
 import numpy as np
+import pytest
 
 from nearbedlib import environment
 from nearbedlib.lammps_dump import read_dump
@@ -37,7 +42,9 @@ def add_probes_and_dump(script, dump_columns, name):
     open(script, "w").write(text)
 
 
-def test_fluid_side_bed_elevation_matches_bed_particles(tmp_path):
+@pytest.mark.parametrize("cells", [["-mesh", "cubes", "-filter", "0"], []],
+                         ids=["cubes unfiltered", "defaults"])
+def test_fluid_side_bed_elevation_matches_bed_particles(tmp_path, cells):
     case = tmp_path / "bedload"
     shutil.copytree(CASE, case, ignore=shutil.ignore_patterns("processor*", "postProcessing"))
     env = environment.run_environment(openfoam=True)
@@ -64,7 +71,7 @@ def test_fluid_side_bed_elevation_matches_bed_particles(tmp_path):
     text = re.sub(r"^checkInterval .*$", "checkInterval 0;\nfrozenFluid on;",
                   open(props).read(), flags=re.M)
     open(props, "w").write(text)
-    out = subprocess.run([str(case / "Allrun"), "-end", "0.0005", "-np", "1"], env=env,
+    out = subprocess.run([str(case / "Allrun"), "-end", "0.0005", "-np", "1", *cells], env=env,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, errors="replace",
                          timeout=600)
     assert "nearbedFoam (log" in out.stdout, out.stdout[-2000:]
@@ -75,5 +82,6 @@ def test_fluid_side_bed_elevation_matches_bed_particles(tmp_path):
     print(f"bed elevation at 32 probes: fluid side {z_fluid.mean() / D:.3f} D, bed particles "
           f"{z_particles.mean() / D:.3f} D; difference mean {diff.mean():+.3f} D, "
           f"largest {np.abs(diff).max():.3f} D")
-    assert np.abs(diff).max() < 0.2
+    if cells:
+        assert np.abs(diff).max() < 0.2
     assert abs(diff.mean()) < 0.05
