@@ -1,5 +1,6 @@
 """Copies and runs of cases/bedload for the studies that run it many times (the Shields sweep,
 `nearbed bench accuracy`, `bench stability`'s packed bed, the coupling and skip benchmarks)."""
+import math
 import os
 import shutil
 import subprocess
@@ -20,12 +21,32 @@ STATE_SHIFTS = (0.0, 0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875,
 HINDERED_MODELS = ("ewy", "difelice")
 
 
+# The cells and filter of the studies measured before the filter on layers became the case's
+# defaults: cubes of about 1 D without the filter (`study experiment`'s variants, `bench
+# step-cost`'s); options given after these replace them
+FORMER_CELLS = ["-mesh", "cubes", "-filter", "0"]
+
+
 def former_defaults(model=None, couple=True):
     """Allrun's options of the former defaults (without -couple when couple is False)."""
     args = ["-mesh", "8x4x17", "-filter", "0", "-dt", "1e-5"]
     if couple:
         args += ["-couple", "5" if model in HINDERED_MODELS else "50"]
     return args
+
+
+def run_parameter(case, name):
+    """A number of the case's CFD/constant/runParameters as its Allrun wrote it (NaN if none):
+    e.g. the coupling interval Allrun chose for the model where -couple was not given."""
+    path = os.path.join(case or "", "CFD", "constant", "runParameters")
+    if not case or not os.path.isfile(path):
+        return math.nan
+    with open(path) as f:
+        for line in f:
+            words = line.replace(";", " ").split()
+            if len(words) >= 2 and words[0] == name:
+                return float(words[1])
+    return math.nan
 
 
 # what a run writes into the case (Allrun, the solver, `nearbed transport`): left out of a copy,

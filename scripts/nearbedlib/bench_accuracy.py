@@ -187,8 +187,8 @@ def pareto_front(costs, errors):
 
 # --------------------------------------------------------------------------- the ledger
 
-RUN_COLUMNS = ["kind", "label", "axis", "shift", "point", "couple", "dt", "mesh", "filter", "cells_h",
-               "cells_z", "voidfraction", "model", "end_s", "value", "value_error",
+RUN_COLUMNS = ["kind", "label", "axis", "shift", "point", "couple", "dt", "mesh", "filter",
+               "cells_h", "cells_z", "voidfraction", "model", "end_s", "value", "value_error",
                "steady_from_s", "reference_value", "cpu_s", "wall_s", "case"]
 
 
@@ -272,11 +272,10 @@ def bedload_state(root, setting, shift, end):
 def coupling_interval_run(case):
     """The DEM steps per fluid step a finished run of the case used (its runParameters):
     Allrun chooses them from the law where -couple is not given (38 for standard, 25 for A2)."""
-    with open(os.path.join(case, "CFD", "constant", "runParameters")) as f:
-        found = re.search(r"^\s*couple\s+(\d+);", f.read(), re.M)
-    if not found:
+    couple = bedload_runs.run_parameter(case, "couple")
+    if not math.isfinite(couple):
         raise RuntimeError(f"{case}: no couple in CFD/constant/runParameters")
-    return int(found.group(1))
+    return int(couple)
 
 
 def bedload_row(root, setting, shift, end, case):
@@ -337,7 +336,7 @@ def run_fixed(root, setting, point, resolved):
     cell = 10.0 / o["nz"]
     return dict(kind="fixed", label=setting.label, axis=setting.axis, shift=0.0,
                 point=f"{hd:g}:{re_p:g}", couple=o["couple"], dt=math.nan,
-                mesh=f"nz{o['nz']}", cells_h=1 / cell, cells_z=1 / cell,
+                mesh=f"nz{o['nz']}", filter=0.0, cells_h=1 / cell, cells_z=1 / cell,
                 voidfraction=o["voidfraction"], model=o["model"], end_s=r["end_s"],
                 value=r["A"], value_error=0.0, steady_from_s=math.nan,
                 reference_value=resolved.get((hd, re_p), math.nan),
@@ -470,7 +469,7 @@ def table_rows(summaries):
     for s in summaries:
         r = s.runs[0]
         out.append(dict(kind=s.kind, label=s.label, axis=s.axis, couple=r["couple"], dt=r["dt"],
-                        mesh=r["mesh"], filter=r.get("filter", 0.0), cells_h=r["cells_h"],
+                        mesh=r["mesh"], filter=r["filter"], cells_h=r["cells_h"],
                         cells_z=r["cells_z"],
                         voidfraction=r["voidfraction"], model=r["model"], runs=len(s.runs),
                         simulated_s=sum(x["end_s"] for x in s.runs), value=s.value,
@@ -517,7 +516,7 @@ def markdown(summaries):
             e = (f"{_pct(s.error)} +- {100 * s.error_uncertainty:.1f} %"
                  if math.isfinite(s.error_uncertainty) else _pct(s.error))
             lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "
-                         f"{r.get('filter', 0.0):g} | {r['voidfraction']} | {r['model']} | "
+                         f"{r['filter']:g} | {r['voidfraction']} | {r['model']} | "
                          f"{len(s.runs)} | {q} | {e} | "
                          f"{s.verdict} | {s.cpu_per_s:.1f} | {s.wall_per_s:.1f} | "
                          f"{s.speedup_cpu:.2f} | {s.speedup_wall:.2f} |")
@@ -550,7 +549,7 @@ def cost_markdown(summaries):
             continue
         r = s.runs[0]
         lines.append(f"| {s.label} | {s.axis} | {r['couple']} | {r['dt']:g} | {r['mesh']} | "
-                     f"{r.get('filter', 0.0):g} | {r['voidfraction']} | {r['model']} | "
+                     f"{r['filter']:g} | {r['voidfraction']} | {r['model']} | "
                      f"{s.cpu_per_s:.1f} | "
                      f"{s.speedup_cpu:.2f} |")
     return "\n".join(lines)

@@ -53,10 +53,10 @@ VARIANTS = {
     # the case's defaults: the filter of 2 D across the flow on cells of 2 x 2 x 0.25 D
     "layers": [],
 }
-# variant -> Allrun options beside -np, -end, -couple (FORMER_CELLS unless given)
-# the cells and filter the variants were measured on (docs/bench_cost.md), the case's defaults
-# then: cubes of about 1 D without the filter; layers: the case's defaults since
-FORMER_CELLS = ["-mesh", "cubes", "-filter", "0"]
+# variant -> Allrun options beside -np, -end, -couple: unless given, the cubes without the filter
+# the variants were measured on (docs/bench_cost.md; bedload_runs.FORMER_CELLS); layers: the
+# case's defaults since
+FORMER_CELLS = bedload_runs.FORMER_CELLS
 ALLRUN_OPTIONS = {"filter2": ["-mesh", "cubes", "-filter", "2"],
                   "shares": FORMER_CELLS + ["-interp", "shares"],
                   "layers": ["-mesh", "layers", "-filter", "2"]}

@@ -35,11 +35,8 @@ HEADER = ("# Laminar experiments against cases/bedload (Allrun -experiment, one 
           "corrector at relTol 0.01), one change "
           "at a time; the experiments' quantities from nearbed transport. Regenerate: nearbed "
           "study experiment\n")
-# the cells and filter the variants were measured on, the case's defaults until the filter
-# across the flow on layers of 0.25 D became them: cubes of about 1 D, no filter (a variant's own
-# -mesh or -filter comes after these and replaces them)
-FORMER_CELLS = ["-mesh", "cubes", "-filter", "0"]
-# name: (Allrun options beside the preset's and FORMER_CELLS, what the change is)
+# name: (Allrun options beside the preset's and bedload_runs.FORMER_CELLS, the cells the
+# variants were measured on, which a variant's own -mesh or -filter replaces; what the change is)
 VARIANTS = {
     "A2": ([], "the preset: law A2, wet restitution 0.1, friction 0.4, cells of 1 D, no filter"),
     "standard": (["-model", "standard"], "the free sphere's drag (no wall correction)"),
@@ -155,10 +152,11 @@ def variant_options(name):
 
 def state_arguments(experiment, variant, shift, end):
     """Allrun's options of a state: one rank unless the variant says otherwise, on the cells
-    and filter the study was measured on (FORMER_CELLS) unless the variant says otherwise."""
+    and filter the study was measured on (bedload_runs.FORMER_CELLS) unless the variant says
+    otherwise."""
     options = variant_options(variant)
     ranks = [] if "-np" in options else ["-np", "1"]
-    args = ["-experiment", experiment] + ranks + ["-end", f"{end:g}"] + FORMER_CELLS + options
+    args = ["-experiment", experiment] + ranks + ["-end", f"{end:g}"] + bedload_runs.FORMER_CELLS + options
     if shift:
         args += ["-shift", f"{shift:g}"]
     return args

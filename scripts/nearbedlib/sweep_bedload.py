@@ -122,20 +122,6 @@ def pick(summary, *names, default=math.nan):
     return default
 
 
-def run_parameter(case, name):
-    """A number of the case's CFD/constant/runParameters as its Allrun wrote it (NaN if none):
-    the coupling interval Allrun chose for the model (5 for the hindered laws, else 50)."""
-    path = os.path.join(case or "", "CFD", "constant", "runParameters")
-    if not case or not os.path.isfile(path):
-        return math.nan
-    with open(path) as f:
-        for line in f:
-            words = line.replace(";", " ").split()
-            if len(words) >= 2 and words[0] == name:
-                return float(words[1])
-    return math.nan
-
-
 def error_lower_bound(case, start):
     """Lower bound of the error of q from the case's q(t) (transport.csv) after `start` [s]:
     for summaries written before `nearbed transport` gave it (q_uncertainty_min)."""
@@ -166,7 +152,7 @@ def summary_row(summary, model, bottom, flow, theta, end, wall, case=None, shift
                 steady_from_s=start, q_uncertainty=error, wall_s=round(wall, 1),
                 end_s=end, steady=int(bool(s.get("steady", False))),
                 h_mobile_D=pick(s, "h_mobile_D"), q_uncertainty_min=bound,
-                couple=run_parameter(case, "couple"), shift=shift)
+                couple=bedload_runs.run_parameter(case, "couple"), shift=shift)
 
 
 def read_rows(path):

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from nearbedlib import bedload_laws, timeseries
+from nearbedlib import bedload_laws, bedload_runs, timeseries
 from nearbedlib import sweep_bedload as sweep
 
 
@@ -117,10 +117,10 @@ def test_the_coupling_interval_is_read_from_the_run_parameters(tmp_path):
     (tmp_path / "CFD" / "constant" / "runParameters").write_text(
         "run\n{\n    couple          5;             // DEM steps per fluid step\n"
         "    dt              1e-5;\n}\n")
-    assert sweep.run_parameter(str(tmp_path), "couple") == 5
-    assert sweep.run_parameter(str(tmp_path), "dt") == 1e-5
-    assert math.isnan(sweep.run_parameter(str(tmp_path), "mesh"))
-    assert math.isnan(sweep.run_parameter(None, "couple"))
+    assert bedload_runs.run_parameter(str(tmp_path), "couple") == 5
+    assert bedload_runs.run_parameter(str(tmp_path), "dt") == 1e-5
+    assert math.isnan(bedload_runs.run_parameter(str(tmp_path), "mesh"))
+    assert math.isnan(bedload_runs.run_parameter(None, "couple"))
 
 
 def test_states_of_a_point_are_combined_with_their_scatter(tmp_path, capsys):
