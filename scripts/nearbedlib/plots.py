@@ -169,10 +169,12 @@ def plot_experiments(path, experiments, points, laws, title):
     _save(fig, path)
 
 
-def plot_rheology(path, prof, layer, z_bed, d, law_mu, law_phi, title, dilute=0.05):
+def plot_rheology(path, prof, layer, z_bed, d, law_mu, law_phi, title, dilute=0.05,
+                  law_mu_contacts=None):
     """The grains' stress ratio mu and solid fraction phi against the viscous number J of
     their shear, slab by slab where phi >= dilute (colour: height over the bed surface in D),
-    the compared layer (layer: mask) larger, beside the laws law_mu(J), law_phi(J)."""
+    the compared layer (layer: mask) larger, beside the laws law_mu(J), law_phi(J) (and
+    law_mu_contacts(J), the law without the suspension's part, dashed)."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4.5))
     J, height = prof["J"], (prof["z_m"] - z_bed) / d
     shown = np.isfinite(J) & (J > 0) & np.isfinite(prof["mu"]) & (prof["phi"] >= dilute)
@@ -183,6 +185,9 @@ def plot_rheology(path, prof, layer, z_bed, d, law_mu, law_phi, title, dilute=0.
         for ax, key, law, label in ((ax1, "mu", law_mu, r"$\mu = \tau / P$"),
                                     (ax2, "phi", law_phi, r"solid fraction $\phi$")):
             ax.plot(jj, law(jj), "k-", lw=1.2, label="Boyer et al. (2011)")
+            if key == "mu" and law_mu_contacts is not None:
+                ax.plot(jj, law_mu_contacts(jj), "k--", lw=1.0,
+                        label=r"its contacts and fluid, $\mu_c(J) + J$")
             ax.scatter(J[rest], prof[key][rest], c=height[rest], cmap="viridis", norm=norm,
                        s=7, alpha=0.6, label="other slabs")
             sc = ax.scatter(J[layer], prof[key][layer], c=height[layer], cmap="viridis",

@@ -21,6 +21,16 @@ measured mu(J) and phi(J)):
     mu(J)  = mu_1 + (mu_2 - mu_1) / (1 + I_0 / J) + J + (5/2) phi_m J^(1/2)
     phi(J) = phi_m / (1 + J^(1/2)),   mu_1 = 0.32, mu_2 = 0.7, I_0 = 0.005, phi_m = 0.585.
 
+Boyer et al. split mu(J) into the contacts' part mu_c(J) = mu_1 + (mu_2 - mu_1)/(1 + I_0/J) and
+the hydrodynamic part J + (5/2) phi_m J^(1/2): J is the fluid's own viscous stress over P, and
+(5/2) phi_m J^(1/2) is, with phi(J), eta_f gamma_dot (5/2) phi (1 - phi/phi_m)^-1 over P, the
+stress of the disturbance flows between the beads (their effective viscosity beyond the fluid's).
+A coupling on cells of a grain or more does not resolve those flows: its grains carry their
+contacts' and films' stress, its cells the fluid's own.  So mu is also compared with
+mu_c(J) + J, the law without the suspension's part (summary's rheology_mu_over_boyer_contacts),
+and the suspension's share (5/2) phi_m J^(1/2) / mu(J) of the law is reported beside it
+(rheology_suspension_share).
+
 A run whose grains carry a smaller mu than mu(J) at the J they shear at is too easily sheared:
 at the same stress its mobile layer moves faster.  The comparison holds where the laws were
 measured, in the dense flowing layer: the mobile layer (bedload_case, u_p >= 1 % of u_p at the
@@ -34,10 +44,22 @@ DENSE_SOLID_FRACTION = 0.4      # the compared layer: phi at least this
 ROUND_OFF = 1e-9                # a velocity step between slabs below this share of the largest
 
 
-def boyer_friction(J, mu_1=0.32, mu_2=0.7, I_0=0.005, phi_m=0.585):
-    """mu(J) of Boyer et al. (2011): the contacts' part and the hydrodynamic part."""
+def boyer_contact_friction(J, mu_1=0.32, mu_2=0.7, I_0=0.005):
+    """mu_c(J) of Boyer et al. (2011): the contacts' part of mu(J)."""
     J = np.asarray(J, dtype=float)
-    return mu_1 + (mu_2 - mu_1) / (1.0 + I_0 / J) + J + 2.5 * phi_m * np.sqrt(J)
+    return mu_1 + (mu_2 - mu_1) / (1.0 + I_0 / J)
+
+
+def boyer_suspension_friction(J, phi_m=0.585):
+    """(5/2) phi_m J^(1/2): the part of mu(J) that the disturbance flows between the beads carry
+    beyond the fluid's own viscous stress J (Boyer et al. 2011)."""
+    return 2.5 * phi_m * np.sqrt(np.asarray(J, dtype=float))
+
+
+def boyer_friction(J, mu_1=0.32, mu_2=0.7, I_0=0.005, phi_m=0.585):
+    """mu(J) of Boyer et al. (2011): the contacts' part, the fluid's and the suspension's."""
+    J = np.asarray(J, dtype=float)
+    return boyer_contact_friction(J, mu_1, mu_2, I_0) + J + boyer_suspension_friction(J, phi_m)
 
 
 def boyer_solid_fraction(J, phi_m=0.585):
@@ -75,6 +97,7 @@ def profile(edges, phi, u_p, rho_p, rho_f, nu, g, f, z_top, tau_lid):
         mu = np.where(pressure > 0, tau / pressure, np.nan)
     return {"z_m": zc, "phi": np.asarray(phi, dtype=float), "P_Pa": pressure, "tau_Pa": tau,
             "shear_rate": shear, "J": J, "mu": mu, "mu_boyer": boyer_friction(J),
+            "mu_boyer_contacts": boyer_contact_friction(J) + J,
             "phi_boyer": boyer_solid_fraction(J)}
 
 
@@ -86,14 +109,21 @@ def compared_layer(prof, z_bed, h_mobile):
 
 
 def summary(prof, z_bed, h_mobile):
-    """The summary's keys: the mean of mu / mu(J) and of phi / phi(J) over the compared layer,
-    its J range and slab count (None without such slabs)."""
+    """The summary's keys: the mean of mu / mu(J), of mu / (mu_c(J) + J), of the suspension's
+    share of mu(J) and of phi / phi(J) over the compared layer, its J range and slab count (None
+    without such slabs)."""
     layer = compared_layer(prof, z_bed, h_mobile)
     if not layer.any():
         return {"rheology_slabs": 0, "rheology_mu_over_boyer": None,
+                "rheology_mu_over_boyer_contacts": None, "rheology_suspension_share": None,
                 "rheology_phi_over_boyer": None, "rheology_J_min": None, "rheology_J_max": None}
+    J = prof["J"][layer]
     return {"rheology_slabs": int(layer.sum()),
             "rheology_mu_over_boyer": float(np.mean(prof["mu"][layer] / prof["mu_boyer"][layer])),
+            "rheology_mu_over_boyer_contacts": float(np.mean(prof["mu"][layer]
+                                                             / prof["mu_boyer_contacts"][layer])),
+            "rheology_suspension_share": float(np.mean(boyer_suspension_friction(J)
+                                                       / prof["mu_boyer"][layer])),
             "rheology_phi_over_boyer": float(np.mean(prof["phi"][layer]
                                                      / prof["phi_boyer"][layer])),
             "rheology_J_min": float(prof["J"][layer].min()),

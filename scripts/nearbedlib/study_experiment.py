@@ -29,7 +29,7 @@ from .study_filter import append_row, outcome_results, read_ledger, write_ledger
 LEDGER = environment.DATA / "experiment_runs.csv"
 COLUMNS = ["experiment", "variant", "shift", "end_s", "Sh", "Sh_error", "h_f_D", "Re_b", "q_f",
            "q_v", "q_v_over_q_f", "q_v_over_q_f_error", "q_over_q_f", "q", "cpu_s", "wall_s",
-           "case", "mu_over_boyer", "phi_over_boyer"]
+           "case", "mu_over_boyer", "phi_over_boyer", "mu_over_boyer_contacts"]
 HEADER = ("# Laminar experiments against cases/bedload (Allrun -experiment, one rank unless the "
           "variant says otherwise; the rows before the variant converged with the final pressure "
           "corrector at relTol 0.01), one change "
@@ -121,6 +121,13 @@ VARIANTS = {
                                   "-lubrication", "1", "-lubshear", "1"],
                                  "the case's defaults (the filter on layers) with the squeeze and "
                                  "shear films"),
+    "layers-poly": (["-prel", "0", "-mesh", "layers", "-filter", "2", "-poly", "0.1"],
+                    "the case's defaults on a bed of diameters D (1 +- 0.1), five sizes (the "
+                    "monodisperse bed layers under the flow)"),
+    "layers-lubrication-shear-standard": (["-prel", "0", "-mesh", "layers", "-filter", "2",
+                                           "-lubrication", "1", "-lubshear", "1", "-model",
+                                           "standard"],
+                                          "the same with the free sphere's drag"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "
                              "at 2e-5 s is 0.0322 R_eff"),
@@ -179,7 +186,8 @@ def ledger_row(experiment, variant, shift, end, summary, cpu, wall, case):
                 q_over_q_f=text(e("q_over_q_f")), q=text(summary.get("q")),
                 cpu_s=f"{cpu:.1f}", wall_s=f"{wall:.1f}", case=case,
                 mu_over_boyer=text(summary.get("rheology_mu_over_boyer")),
-                phi_over_boyer=text(summary.get("rheology_phi_over_boyer")))
+                phi_over_boyer=text(summary.get("rheology_phi_over_boyer")),
+                mu_over_boyer_contacts=text(summary.get("rheology_mu_over_boyer_contacts")))
 
 
 def prepare_source(root, experiment, case=bedload_runs.CASE):
@@ -293,10 +301,10 @@ def table(rows, experiment, end):
     lo, mid, hi = ref["q_v_over_q_f"]
     lines = [f"| {experiment} | states | Sh | h_f/D | Re_b | q_v/q_f | against the measured "
              f"mean | in the band | at the measured Sh, against its mean | q/q_f (volume "
-             f"flux) | mu/mu(J) |",
-             "|---|---:|---|---|---|---|---:|---|---:|---|---|",
+             f"flux) | mu/mu(J) | mu/(mu_c(J) + J) |",
+             "|---|---:|---|---|---|---|---:|---|---:|---|---|---|",
              f"| measured | | {ref['Sh']:g} +- {ref['Sh_band']:g} | {ref['h_f_D']:g} +- 0.5 | "
-             f"{ref['Re_b']:g} | {mid:.3g} ({lo:.3g} .. {hi:.3g}) | 1 | | 1 | | |"]
+             f"{ref['Re_b']:g} | {mid:.3g} ({lo:.3g} .. {hi:.3g}) | 1 | | 1 | | | |"]
     order = list(VARIANTS)
     groups = {}
     for r in rows:
@@ -317,7 +325,8 @@ def table(rows, experiment, end):
                      f"{pm('Re_b', '.3f')} | {pm('q_v_over_q_f', '.3g', '.2g')} | "
                      f"{ratio / mid:.2f} | {inside} | "
                      f"{ratio * (ref['Sh'] / sh) ** SHIELDS_POWER / mid:.2f} | "
-                     f"{pm('q_over_q_f', '.3g', '.2g')} | {pm('mu_over_boyer', '.2f')} |")
+                     f"{pm('q_over_q_f', '.3g', '.2g')} | {pm('mu_over_boyer', '.2f')} | "
+                     f"{pm('mu_over_boyer_contacts', '.2f')} |")
     return "\n".join(lines)
 
 

@@ -69,7 +69,10 @@ def _rheology_line(sm):
             f"{sm['rheology_phi_over_boyer']:.3f} (Boyer et al. 2011; mean over "
             f"{sm['rheology_slabs']} slabs of the mobile layer with solid fraction >= "
             f"{rheology.DENSE_SOLID_FRACTION}, J = {sm['rheology_J_min']:.2g} .. "
-            f"{sm['rheology_J_max']:.2g})")
+            f"{sm['rheology_J_max']:.2g})\n"
+            f"                   mu / (mu_c(J) + J) = {sm['rheology_mu_over_boyer_contacts']:.3f} "
+            f"(the law's contacts and fluid; its suspension's part 5/2 phi_m J^1/2, which cells "
+            f"of a grain do not resolve, is {sm['rheology_suspension_share']:.2f} of mu(J))")
 
 
 def _experiment_lines(sm):
@@ -218,7 +221,8 @@ def _report_coupled(args, res):
         plots.plot_rheology(files[-1], res.rheology,
                             rheology.compared_layer(res.rheology, g["z_bed"], g["h_mobile"]),
                             g["z_bed"], d, rheology.boyer_friction,
-                            rheology.boyer_solid_fraction, title)
+                            rheology.boyer_solid_fraction, title,
+                            law_mu_contacts=lambda J: rheology.boyer_contact_friction(J) + J)
     files.append(os.path.join(args.case, "transport_experiments.csv"))
     write_experiment_measures(files[-1], sm)
     if sm.get(experiment_measures.PREFIX + "Sh") and sm.get(experiment_measures.PREFIX + "q_v"):

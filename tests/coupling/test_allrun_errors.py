@@ -35,7 +35,8 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-mesh NXxNYxNZ|layers|cubes] [-voidfraction centre|divided] [-shift D] [-filter D] "
          "[-filterheight D] [-experiment NAME] [-D METRES] [-rhop KG/M3] [-rhof KG/M3] "
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
-         "[-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] [-lubcutoff C] "
+         "[-poly P] [-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] "
+         "[-lubcutoff C] "
          "[-lubstep implicit|explicit|exponential] [-lubshear 0|1] [-friction MU] "
          "[-bedlevel PHI] [-selfinduced none|stokeslet] [-interp cell|cellPoint|shares] [-prel R] "
          "[-hold 0|1] [-only bed]")

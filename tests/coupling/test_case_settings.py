@@ -27,6 +27,7 @@ import re
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from nearbedlib import bed as bedlib, bedload_runs, case_settings, drag_law, environment
@@ -45,7 +46,7 @@ def test_new_usage_names_every_option():
     text = (environment.CASES / "bedload" / "Allrun").read_text()
     for option in ("-experiment NAME", "-D METRES", "-rhop KG/M3", "-rhof KG/M3", "-nu M2/S",
                    "-Ga GA", "-s S", "-bedheight D", "-depth D", "-height D", "-packing PHI",
-                   "-Reb RE", "-prepare SECONDS"):
+                   "-poly P", "-Reb RE", "-prepare SECONDS"):
         assert f"[{option}]" in USAGE and f"[{option}]" in text
 
 
@@ -74,6 +75,8 @@ BAD_VALUES = [
     ("-Reb", "-1", "a bulk Reynolds number q_f/nu above 0 (the duct's flow rate per width over "
                    "the whole depth)"),
     ("-prepare", "soon", "the seconds at 8 times the flow rate before it, 0 or more (0: none)"),
+    ("-poly", "0.5", "the grains' spread of diameters: uniform in D (1 - poly, 1 + poly), from 0 "
+                     "(all of diameter D, the default) to below 0.5"),
     ("-experiment", "aussillous2013-A3", "aussillous2013-A1, aussillous2013-A2, "
                                          "aussillous2013-A9 or aussillous2013-A10 (the laminar "
                                          "experiments of Aussillous et al. 2013 as Biegert et "
@@ -110,6 +113,9 @@ CONFLICTS = [
     (("-bed", "bed/smooth", "-D", "0.0011", "-packing", "0.6"),
      "Allrun: -bed bed/smooth: a saved bed has its own grains and shape; give -bed or the "
      "settings of a bed to make (-D, -packing), not both"),
+    (("-bed", "bed/smooth", "-poly", "0.1"),
+     "Allrun: -bed bed/smooth: a saved bed has its own grains and shape; give -bed or the "
+     "settings of a bed to make (-poly), not both"),
     (("-rhop", "900",),
      "Allrun: the grains' density rho_p = 900 kg/m^3 is not above the fluid's rho_f = 1000 "
      "kg/m^3: they would not settle into a bed; give heavier grains (-rhop) or a lighter fluid "
@@ -310,6 +316,31 @@ def test_bed_made_under_its_name(tmp_path, no_mesh):
     # through the filter on cells of 1 D along z: outside what was shown to converge
     assert out.stderr.startswith("Allrun: warning: cells of 1 D along z: through the filter the "
                                  "transport rate converges on cells of 0.25 D and thinner")
+
+
+def test_polydisperse_bed_made_under_its_name(tmp_path, no_mesh):
+    """-poly 0.1 on a thin bed: DEM/makebed makes bed/D0.001_rhop2500_bed3_depth4_poly0.1 of the
+    five diameters D (1 + 0.1 k), k = -0.8, -0.4, 0, 0.4, 0.8, as many of each (binomial counts
+    of p = 1/5 within 4 standard deviations), its grains' volume that of the bed's solid
+    fraction (as monodisperse: the count from the mean volume of the five, Vp (1 + 0.96 poly^2)),
+    and the DEM gets poly."""
+    case = copy(tmp_path)
+    out, run, dem = written(case, "-bedheight", "3", "-depth", "4", "-poly", "0.1", "-np", "1",
+                            env=no_mesh)
+    name = "bed/D0.001_rhop2500_bed3_depth4_poly0.1"
+    assert run["bed"] == name and run["poly"] == "0.1" and dem["poly"] == "0.1"
+    data = bedlib.read_data(case / "DEM" / f"{name}.data")
+    d = 1e-3 * (1 + 0.1 * np.array([-0.8, -0.4, 0.0, 0.4, 0.8]))
+    sizes, counts = np.unique(np.round(data["diameter"], 12), return_counts=True)
+    assert np.allclose(sizes, d, rtol=1e-9, atol=0)
+    n = counts.sum()
+    assert np.all(abs(counts - n / 5) <= 4 * math.sqrt(n * 0.2 * 0.8)), counts
+    volume = math.pi / 6 * (data["diameter"] ** 3).sum()
+    expected = 0.563 * 16e-3 * 8e-3 * 3e-3         # makebed.in's phi_bed over Lx Ly bed_height
+    assert volume == pytest.approx(expected, rel=0.03)
+    out, run, _ = written(case, "-bedheight", "3", "-depth", "4", "-poly", "0.1", "-np", "1",
+                          env=no_mesh)
+    assert f"makebed: {name}.data and {name}.include exist" in out.stdout
 
 
 def test_preset_parameters(tmp_path, no_mesh):

@@ -43,11 +43,11 @@ def test_particle_pressure_of_a_uniform_layer():
     assert np.allclose(p, expected, rtol=0, atol=1e-9)
 
 
-def _boyer_bed(scale=1.0):
-    """A bed of uniform phi = 0.55 below z_s = 5 mm whose shear rate is the one of the laws at
-    every height (mu(J) = tau / P solved for J), times scale, and its velocity the integral of
-    that from rest at z = 1 mm: (edges, phi, u_p) and the drive (rho_p, rho_f, nu, g, f, z_top,
-    tau_lid)."""
+def _boyer_bed(scale=1.0, law=rheology.boyer_friction):
+    """A bed of uniform phi = 0.55 below z_s = 5 mm whose shear rate is the one of the law at
+    every height (law(J) = tau / P solved for J; Boyer et al.'s mu(J) by default), times scale,
+    and its velocity the integral of that from rest at z = 1 mm: (edges, phi, u_p) and the drive
+    (rho_p, rho_f, nu, g, f, z_top, tau_lid)."""
     rho_p, rho_f, nu, g, f, z_top, tau_lid = 2100.0, 1000.0, 2e-4, 9.81, 0.5, 0.02, 1.0
     edges = np.linspace(0.0, 0.006, 601)
     zc = 0.5 * (edges[1:] + edges[:-1])
@@ -58,11 +58,11 @@ def _boyer_bed(scale=1.0):
     for k in np.nonzero((zc > 0.001) & (phi > 0))[0]:
         target = tau[k] / pressure[k]
         lo, hi = 1e-12, 1e6
-        if rheology.boyer_friction(lo) >= target:
+        if law(lo) >= target:
             continue                                    # below mu_1: at rest
         for _ in range(200):                            # bisection in log J
             mid = math.sqrt(lo * hi)
-            lo, hi = (mid, hi) if rheology.boyer_friction(mid) < target else (lo, mid)
+            lo, hi = (mid, hi) if law(mid) < target else (lo, mid)
         shear[k] = scale * lo * pressure[k] / (rho_f * nu)
     u_p = np.concatenate([[0.0], np.cumsum(0.5 * (shear[1:] + shear[:-1]) * np.diff(zc))])
     u_p[phi == 0] = np.nan
@@ -98,6 +98,42 @@ def test_a_bed_that_shears_too_easily_is_read_below_the_laws():
     assert rheology.summary(prof, 0.0049, 0.003)["rheology_mu_over_boyer"] < 0.95
 
 
+def test_the_suspension_part_is_an_effective_viscosity():
+    """Boyer et al. (2011): with phi = phi(J), the hydrodynamic part J + (5/2) phi_m J^(1/2) of
+    mu(J) is eta_s gamma_dot / P with eta_s = eta_f (1 + (5/2) phi (1 - phi/phi_m)^-1), the
+    suspension's viscosity; the parts add up to mu(J)."""
+    c = rheology.BOYER_2011
+    J = np.logspace(-5, 1, 40)
+    phi = rheology.boyer_solid_fraction(J)
+    relative_viscosity = 1 + 2.5 * phi / (1 - phi / c["phi_m"])
+    assert np.allclose(J + rheology.boyer_suspension_friction(J), relative_viscosity * J,
+                       rtol=1e-12, atol=0)
+    assert np.allclose(rheology.boyer_contact_friction(J) + J
+                       + rheology.boyer_suspension_friction(J), rheology.boyer_friction(J),
+                       rtol=1e-14, atol=0)
+
+
+def test_a_bed_without_the_suspensions_stress_is_read_as_such():
+    """A bed whose grains carry Boyer et al.'s contacts' part and the fluid's own stress,
+    mu_c(J) + J, but not the suspension's (5/2) phi_m J^(1/2): against mu_c(J) + J it reads 1,
+    against mu(J) the mean of (mu_c + J)/mu(J) over its slabs, and the suspension's share is
+    the mean of (5/2) phi_m J^(1/2)/mu(J): the two shares add up to 1."""
+    law = lambda J: rheology.boyer_contact_friction(J) + J          # noqa: E731
+    edges, phi, u_p, drive = _boyer_bed(law=law)
+    prof = rheology.profile(edges, phi, u_p, *drive)
+    layer = rheology.compared_layer(prof, 0.0049, 0.003)
+    s = rheology.summary(prof, 0.0049, 0.003)
+    J = prof["J"][layer]
+    assert s["rheology_mu_over_boyer_contacts"] == pytest.approx(1.0, abs=1e-3)
+    assert s["rheology_mu_over_boyer"] == pytest.approx(
+        np.mean(law(J) / rheology.boyer_friction(J)), abs=1e-3)
+    assert s["rheology_mu_over_boyer"] < 0.9
+    assert s["rheology_suspension_share"] == pytest.approx(
+        np.mean(rheology.boyer_suspension_friction(J) / rheology.boyer_friction(J)), rel=1e-12)
+    assert s["rheology_mu_over_boyer"] + s["rheology_suspension_share"] == pytest.approx(
+        1.0, abs=1e-3)
+
+
 def test_no_compared_layer():
     """A bed at rest has no J: the summary says so (None), not 0 or NaN."""
     edges = np.linspace(0.0, 0.01, 101)
@@ -106,6 +142,7 @@ def test_no_compared_layer():
                             0.02, 0.0)
     s = rheology.summary(prof, 0.009, 0.002)
     assert s["rheology_slabs"] == 0 and s["rheology_mu_over_boyer"] is None
+    assert s["rheology_mu_over_boyer_contacts"] is None and s["rheology_suspension_share"] is None
 
 
 def test_transport_writes_the_rheology(tmp_path):

@@ -128,17 +128,19 @@ def test_a_source_made_before_takes_the_cases_files_again(tmp_path):
     assert not (source / "Allrun.log").exists()
 
 
-def test_rheology_column_of_the_table():
-    """The grains' mu / mu(J) (rheology_mu_over_boyer of each state's summary) combined like
-    the fluxes: two states at 0.50 and 0.60 give 0.55 +- 0.05; a row written before the column
-    existed counts as none."""
+def test_rheology_columns_of_the_table():
+    """The grains' mu / mu(J) and mu / (mu_c(J) + J) (rheology_mu_over_boyer and
+    rheology_mu_over_boyer_contacts of each state's summary) combined like the fluxes: two
+    states at 0.50 and 0.60 give 0.55 +- 0.05, at 0.8 and 0.9 0.85 +- 0.05; a row written
+    before the columns existed counts as none."""
     rows = [row("A2", 0, 0.03, 0.4), row("A2", 0.5, 0.03, 0.4), row("standard", 0, 0.02, 0.4)]
     rows[0]["mu_over_boyer"], rows[1]["mu_over_boyer"] = "0.5", "0.6"
-    del rows[2]["mu_over_boyer"]
+    rows[0]["mu_over_boyer_contacts"], rows[1]["mu_over_boyer_contacts"] = "0.8", "0.9"
+    del rows[2]["mu_over_boyer"], rows[2]["mu_over_boyer_contacts"]
     t = se.table(rows, "aussillous2013-A9", 12.0)
-    assert t.splitlines()[0].endswith("| mu/mu(J) |")
-    assert table_line(t, "A2")[-1] == "0.55 +- 0.05"
-    assert table_line(t, "standard")[-1] == "n/a"
+    assert t.splitlines()[0].endswith("| mu/mu(J) | mu/(mu_c(J) + J) |")
+    assert table_line(t, "A2")[-2:] == ["0.55 +- 0.05", "0.85 +- 0.05"]
+    assert table_line(t, "standard")[-2:] == ["n/a", "n/a"]
 
 
 def test_a_ledger_of_fewer_columns_takes_the_new_ones(tmp_path):
@@ -146,7 +148,7 @@ def test_a_ledger_of_fewer_columns_takes_the_new_ones(tmp_path):
     their values and get "nan" in the new columns, the new row all of its own; a ledger whose
     columns are not the beginning of these is refused (the rows would shift)."""
     from nearbedlib import study_filter
-    old = se.COLUMNS[:-2]
+    old = se.COLUMNS[:-3]
     ledger = tmp_path / "ledger.csv"
     study_filter.write_ledger(ledger, old, [{k: v for k, v in row("A2", 0, 0.03, 0.4).items()
                                              if k in old}], se.HEADER)
@@ -157,7 +159,8 @@ def test_a_ledger_of_fewer_columns_takes_the_new_ones(tmp_path):
     assert text[0] == se.HEADER.rstrip("\n") and text[1] == ",".join(se.COLUMNS)
     rows = se.read_ledger(ledger)
     assert [r["variant"] for r in rows] == ["A2", "standard"]
-    assert (rows[0]["mu_over_boyer"], rows[0]["phi_over_boyer"]) == ("nan", "nan")
+    assert (rows[0]["mu_over_boyer"], rows[0]["phi_over_boyer"],
+            rows[0]["mu_over_boyer_contacts"]) == ("nan", "nan", "nan")
     assert rows[0]["q_v_over_q_f"] == "0.03" and rows[1]["mu_over_boyer"] == "0.6"
     shuffled = tmp_path / "other.csv"
     study_filter.write_ledger(shuffled, list(reversed(se.COLUMNS)), [], se.HEADER)
