@@ -72,21 +72,27 @@ def write_ledger(path, columns, rows, header):
 
 def append_row(path, columns, row, header):
     """Adds a row.  A ledger written before columns were added at the end takes them ("nan"
-    in its rows); any other difference of its columns is refused (the rows would shift)."""
+    in its rows); a ledger written since, by a newer study beside a running one, takes the row
+    with "nan" in the columns it does not know; any other difference of its columns is refused
+    (the rows would shift)."""
     if os.path.isfile(path):
         with open(path) as f:
             names = next(csv.reader(l for l in f if not l.startswith("#")), [])
         if names != columns:
-            if names != columns[:len(names)]:
+            if names == columns[:len(names)]:
+                write_ledger(path, columns, read_ledger(path), header)
+            elif columns == names[:len(columns)]:
+                columns = names
+            else:
                 raise ValueError(f"{path}: its columns ({', '.join(names)}) are not these "
-                                 f"({', '.join(columns)}) nor their beginning")
-            write_ledger(path, columns, read_ledger(path), header)
+                                 f"({', '.join(columns)}), nor their beginning, nor begin with "
+                                 f"them")
     new = not os.path.isfile(path)
     with open(path, "a", newline="") as f:
         if new:
             f.write(header)
             csv.DictWriter(f, fieldnames=columns).writeheader()
-        csv.DictWriter(f, fieldnames=columns).writerow(row)
+        csv.DictWriter(f, fieldnames=columns, restval="nan").writerow(row)
 
 
 def outcome_results(outcome, failures):

@@ -145,8 +145,9 @@ def test_rheology_columns_of_the_table():
 
 def test_a_ledger_of_fewer_columns_takes_the_new_ones(tmp_path):
     """append_row on a ledger written before the rheology's columns were added: its rows keep
-    their values and get "nan" in the new columns, the new row all of its own; a ledger whose
-    columns are not the beginning of these is refused (the rows would shift)."""
+    their values and get "nan" in the new columns, the new row all of its own; a row of the
+    older columns then goes in with "nan" in the new ones; a ledger whose columns are neither
+    the beginning of these nor begin with them is refused (the rows would shift)."""
     from nearbedlib import study_filter
     old = se.COLUMNS[:-3]
     ledger = tmp_path / "ledger.csv"
@@ -162,6 +163,14 @@ def test_a_ledger_of_fewer_columns_takes_the_new_ones(tmp_path):
     assert (rows[0]["mu_over_boyer"], rows[0]["phi_over_boyer"],
             rows[0]["mu_over_boyer_contacts"]) == ("nan", "nan", "nan")
     assert rows[0]["q_v_over_q_f"] == "0.03" and rows[1]["mu_over_boyer"] == "0.6"
+    # a study started before the columns were added, beside the newer one: its row is
+    # appended with "nan" in the columns it does not know
+    older = {k: v for k, v in row("A2", 0.5, 0.04, 0.4).items() if k in old}
+    study_filter.append_row(ledger, old, older, se.HEADER)
+    rows = se.read_ledger(ledger)
+    assert ledger.read_text().splitlines()[1] == ",".join(se.COLUMNS)
+    assert [r["shift"] for r in rows] == ["0", "0", "0.5"]
+    assert rows[2]["q_v_over_q_f"] == "0.04" and rows[2]["mu_over_boyer"] == "nan"
     shuffled = tmp_path / "other.csv"
     study_filter.write_ledger(shuffled, list(reversed(se.COLUMNS)), [], se.HEADER)
     with pytest.raises(ValueError, match="are not these"):
