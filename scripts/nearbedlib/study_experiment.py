@@ -121,6 +121,12 @@ VARIANTS = {
                                   "-lubrication", "1", "-lubshear", "1"],
                                  "the case's defaults (the filter on layers) with the squeeze and "
                                  "shear films"),
+    "layers-lubrication-shear-cutoff": (["-prel", "0", "-mesh", "layers", "-filter", "2",
+                                         "-lubrication", "1", "-lubshear", "1", "-lubcutoff",
+                                         "1"],
+                                        "the case's defaults with both films out to gaps of "
+                                        "R_eff (the shear film's logarithm grows by ln 10: the "
+                                        "films' reach into the suspension's stress)"),
     "layers-poly": (["-prel", "0", "-mesh", "layers", "-filter", "2", "-poly", "0.1"],
                     "the case's defaults on a bed of diameters D (1 +- 0.1), five sizes (the "
                     "monodisperse bed layers under the flow)"),
