@@ -50,6 +50,13 @@ def boyer_contact_friction(J, mu_1=0.32, mu_2=0.7, I_0=0.005):
     return mu_1 + (mu_2 - mu_1) / (1.0 + I_0 / J)
 
 
+def boyer_friction_without_suspension(J, mu_1=0.32, mu_2=0.7, I_0=0.005):
+    """mu_c(J) + J: mu(J) of Boyer et al. (2011) without the suspension's part, what the
+    contacts and the fluid's own viscous stress carry."""
+    J = np.asarray(J, dtype=float)
+    return boyer_contact_friction(J, mu_1, mu_2, I_0) + J
+
+
 def boyer_suspension_friction(J, phi_m=0.585):
     """(5/2) phi_m J^(1/2): the part of mu(J) that the disturbance flows between the beads carry
     beyond the fluid's own viscous stress J (Boyer et al. 2011)."""
@@ -58,8 +65,7 @@ def boyer_suspension_friction(J, phi_m=0.585):
 
 def boyer_friction(J, mu_1=0.32, mu_2=0.7, I_0=0.005, phi_m=0.585):
     """mu(J) of Boyer et al. (2011): the contacts' part, the fluid's and the suspension's."""
-    J = np.asarray(J, dtype=float)
-    return boyer_contact_friction(J, mu_1, mu_2, I_0) + J + boyer_suspension_friction(J, phi_m)
+    return boyer_friction_without_suspension(J, mu_1, mu_2, I_0) + boyer_suspension_friction(J, phi_m)
 
 
 def boyer_solid_fraction(J, phi_m=0.585):
@@ -97,7 +103,7 @@ def profile(edges, phi, u_p, rho_p, rho_f, nu, g, f, z_top, tau_lid):
         mu = np.where(pressure > 0, tau / pressure, np.nan)
     return {"z_m": zc, "phi": np.asarray(phi, dtype=float), "P_Pa": pressure, "tau_Pa": tau,
             "shear_rate": shear, "J": J, "mu": mu, "mu_boyer": boyer_friction(J),
-            "mu_boyer_contacts": boyer_contact_friction(J) + J,
+            "mu_boyer_contacts": boyer_friction_without_suspension(J),
             "phi_boyer": boyer_solid_fraction(J)}
 
 
@@ -126,5 +132,5 @@ def summary(prof, z_bed, h_mobile):
                                                        / prof["mu_boyer"][layer])),
             "rheology_phi_over_boyer": float(np.mean(prof["phi"][layer]
                                                      / prof["phi_boyer"][layer])),
-            "rheology_J_min": float(prof["J"][layer].min()),
-            "rheology_J_max": float(prof["J"][layer].max())}
+            "rheology_J_min": float(J.min()),
+            "rheology_J_max": float(J.max())}

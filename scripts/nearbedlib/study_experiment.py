@@ -37,6 +37,9 @@ HEADER = ("# Laminar experiments against cases/bedload (Allrun -experiment, one 
           "study experiment\n")
 # name: (Allrun options beside the preset's and bedload_runs.FORMER_CELLS, the cells the
 # variants were measured on, which a variant's own -mesh or -filter replaces; what the change is)
+# the case's defaults since (the filter on the layers, the converged corrector), beside the
+# former cubes: what the layers' variants start from
+LAYERS = ["-prel", "0", "-mesh", "layers", "-filter", "2"]
 VARIANTS = {
     "A2": ([], "the preset: law A2, wet restitution 0.1, friction 0.4, cells of 1 D, no filter"),
     "standard": (["-model", "standard"], "the free sphere's drag (no wall correction)"),
@@ -113,26 +116,23 @@ VARIANTS = {
                  "the particle filter, 2 D along x and y and 1 D along z: the open channel's q "
                  "within 3 % from the cubes to cells of 0.25 D (docs/coupling.md; the "
                  "converged corrector)"),
-    "layers": (["-prel", "0", "-mesh", "layers", "-filter", "2"],
+    "layers": (LAYERS,
                "the case's defaults since: the particle filter of 2 D across the flow on cells "
                "of about 2 D x 2 D x 0.25 D (the open channel's q within 4 % of its value on "
                "cells of 0.125 D, where it converges: docs/coupling.md; the converged corrector)"),
-    "layers-lubrication-shear": (["-prel", "0", "-mesh", "layers", "-filter", "2",
-                                  "-lubrication", "1", "-lubshear", "1"],
+    "layers-lubrication-shear": (LAYERS + ["-lubrication", "1", "-lubshear", "1"],
                                  "the case's defaults (the filter on layers) with the squeeze and "
                                  "shear films"),
-    "layers-lubrication-shear-cutoff": (["-prel", "0", "-mesh", "layers", "-filter", "2",
-                                         "-lubrication", "1", "-lubshear", "1", "-lubcutoff",
-                                         "1"],
+    "layers-lubrication-shear-cutoff": (LAYERS + ["-lubrication", "1", "-lubshear", "1",
+                                                  "-lubcutoff", "1"],
                                         "the case's defaults with both films out to gaps of "
                                         "R_eff (the shear film's logarithm grows by ln 10: the "
                                         "films' reach into the suspension's stress)"),
-    "layers-poly": (["-prel", "0", "-mesh", "layers", "-filter", "2", "-poly", "0.1"],
+    "layers-poly": (LAYERS + ["-poly", "0.1"],
                     "the case's defaults on a bed of diameters D (1 +- 0.1), five sizes (the "
                     "monodisperse bed layers under the flow)"),
-    "layers-lubrication-shear-standard": (["-prel", "0", "-mesh", "layers", "-filter", "2",
-                                           "-lubrication", "1", "-lubshear", "1", "-model",
-                                           "standard"],
+    "layers-lubrication-shear-standard": (LAYERS + ["-lubrication", "1", "-lubshear", "1",
+                                                    "-model", "standard"],
                                           "the same with the free sphere's drag"),
     "lubrication-explicit": (["-lubrication", "1", "-lubstep", "explicit"],
                              "the squeeze film through the explicit step, whose stable roughness "

@@ -222,7 +222,7 @@ def _report_coupled(args, res):
                             rheology.compared_layer(res.rheology, g["z_bed"], g["h_mobile"]),
                             g["z_bed"], d, rheology.boyer_friction,
                             rheology.boyer_solid_fraction, title,
-                            law_mu_contacts=lambda J: rheology.boyer_contact_friction(J) + J)
+                            law_mu_contacts=rheology.boyer_friction_without_suspension)
     files.append(os.path.join(args.case, "transport_experiments.csv"))
     write_experiment_measures(files[-1], sm)
     if sm.get(experiment_measures.PREFIX + "Sh") and sm.get(experiment_measures.PREFIX + "q_v"):

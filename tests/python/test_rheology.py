@@ -118,7 +118,7 @@ def test_a_bed_without_the_suspensions_stress_is_read_as_such():
     mu_c(J) + J, but not the suspension's (5/2) phi_m J^(1/2): against mu_c(J) + J it reads 1,
     against mu(J) the mean of (mu_c + J)/mu(J) over its slabs, and the suspension's share is
     the mean of (5/2) phi_m J^(1/2)/mu(J): the two shares add up to 1."""
-    law = lambda J: rheology.boyer_contact_friction(J) + J          # noqa: E731
+    law = rheology.boyer_friction_without_suspension
     edges, phi, u_p, drive = _boyer_bed(law=law)
     prof = rheology.profile(edges, phi, u_p, *drive)
     layer = rheology.compared_layer(prof, 0.0049, 0.003)
