@@ -14,7 +14,7 @@ import pytest
 
 from nearbedlib import bedload_runs
 from nearbedlib import environment
-from nearbedlib.lammps_dump import iter_frames
+from nearbedlib.lammps_dump import TruncatedDump, iter_frames
 
 DT_F = 5e-4       # the case's fluid step: 25 DEM steps of 2e-5 s
 
@@ -29,6 +29,18 @@ def allrun(case, *args, check=True):
 
 def dump_steps(case):
     return [step for step, _ in iter_frames(os.path.join(case, "DEM", "post", "particles.dump"))]
+
+
+def written_dump_steps(case):
+    """The steps of the frames written whole so far, of a run that may be writing (or was killed
+    while writing) the next one."""
+    steps = []
+    try:
+        for step, _ in iter_frames(os.path.join(case, "DEM", "post", "particles.dump")):
+            steps.append(step)
+    except TruncatedDump:
+        pass
+    return steps
 
 
 def record_times(case):
@@ -48,12 +60,15 @@ def test_kill_and_resume_lose_and_repeat_nothing(tmp_path):
                             env=bedload_runs.allrun_environment(), stdout=subprocess.DEVNULL,
                             stderr=subprocess.STDOUT, start_new_session=True)
     deadline = time.time() + 300
-    while time.time() < deadline and (not dump_steps(case) or dump_steps(case)[-1] < 2500):
+    while time.time() < deadline and (written_dump_steps(case) or [0])[-1] < 2500:
         time.sleep(1)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    steps = dump_steps(case)
-    assert steps[-1] >= 2500, "the run did not get past 0.05 s"
+    assert written_dump_steps(case)[-1] >= 2500, "the run did not get past 0.05 s"
+    # and, whenever the kill fell, a frame cut off inside its atoms, as a kill while writing leaves
+    with open(os.path.join(case, "DEM", "post", "particles.dump"), "a") as f:
+        f.write("ITEM: TIMESTEP\n99000\nITEM: NUMBER OF ATOMS\n963\nITEM: BOX BOUNDS pp pp ff\n"
+                "0 1\n0 1\n0 1\nITEM: ATOMS id type x y z\n1 1 0.5 0.5")
     allrun(case, "-end", 0.03)
 
     steps = dump_steps(case)
