@@ -4,6 +4,7 @@
 ---------------------------------------------------------------------- */
 
 #include "fix_nearbed_lubrication.h"
+#include "nearbed_exchange.h"
 #include "nearbed_fix_keywords.h"
 #include "nearbed_format.h"
 
@@ -15,6 +16,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_property_atom.h"
 #include "force.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -26,6 +28,7 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace film = nearbed::lubrication;
+namespace suspension = nearbed::suspension;
 using nearbed::format;
 using nearbed::keywords::NumberRule;
 using nearbed::keywords::number_or_stop;
@@ -35,8 +38,9 @@ using nearbed::keywords::require_or_stop;
 
 FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
-  mu_(0.0), wall_(false), wall_z_(0.0), step_(IMPLICIT), list_(NULL), trigger_(0.0),
-  sums_step_(-1), moved_(0), reverse_load_(false)
+  mu_(0.0), wall_(false), wall_z_(0.0), step_(IMPLICIT), films_(true), suspension_(false),
+  fix_voidfraction_(NULL), list_(NULL), trigger_(0.0), sums_step_(-1), moved_(0),
+  reverse_load_(false), comm_mode_(COMM_FILMS), comm_vector_(NULL), comm_width_(3)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = sums_[k] = 0.0;
   parse_arguments(narg, arg);
@@ -48,7 +52,8 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   // a ghost atom's force back to its owner (with the shear film its torque too; the loads: 1
   // or 2), and its owner's load and acceleration forward (with the shear film the shear load
   // and the angular acceleration too)
-  comm_reverse = film_.shear ? 6 : 3;
+  // the suspension's solve: a 3-vector forward, a 3-vector or its preconditioner's 6 values back
+  comm_reverse = (film_.shear || suspension_) ? 6 : 3;
   comm_forward = film_.shear ? 8 : 4;
   // the fix rebuilds the neighbour list itself when an atom moved far enough (post_integrate)
   force_reneighbor = 1;
@@ -66,6 +71,8 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
   const NumberRule viscosity = {"a positive dynamic viscosity", 0.0, HUGE_VAL, true, false, false};
   const NumberRule gap = {"a positive gap over R_eff", 0.0, HUGE_VAL, true, false, false};
   const NumberRule elevation = {"the wall elevation Z0", -HUGE_VAL, HUGE_VAL, false, false, false};
+  const NumberRule packing = {"a maximum packing PHI_M in (0,1)", 0.0, 1.0, true, true, false};
+  const NumberRule cap = {"a cap of phi/phi_m in (0,1)", 0.0, 1.0, true, true, false};
   struct NumberKeyword {
     const char *name;
     NumberRule rule;
@@ -75,6 +82,9 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
     {"mu", viscosity, &mu_},
     {"cutoff", gap, &film_.cutoff},
     {"roughness", gap, &film_.roughness},
+    {"suspension", packing, &suspension_settings_.max_packing},
+    {"reach", gap, &suspension_settings_.reach},
+    {"cap", cap, &suspension_settings_.cap},
   };
 
   int iarg = 3;
@@ -106,6 +116,15 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       }
       film_.shear = value == "yes";
       iarg += 2;
+    } else if (strcmp(key, "films") == 0) {
+      require_or_stop(error, this, iarg, 1, narg, key, "yes or no");
+      const std::string value = arg[iarg+1];
+      if (value != "yes" && value != "no") {
+        std::string msg = "keyword 'films': expected yes or no, got '" + value + "'";
+        error->fix_error(FLERR, this, msg.c_str());
+      }
+      films_ = value == "yes";
+      iarg += 2;
     } else if (strcmp(key, "step") == 0) {
       require_or_stop(error, this, iarg, 1, narg, key, "implicit, explicit or exponential");
       const std::string value = arg[iarg+1];
@@ -128,6 +147,23 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
 
   if (!given_.count("mu"))
     error->fix_error(FLERR, this, "missing keyword 'mu' (dynamic viscosity of the fluid)");
+  suspension_ = given_.count("suspension") > 0;
+  for (const char *key : {"reach", "cap"})
+    if (given_.count(key) && !suspension_) {
+      std::string msg = format("keyword '%s' sets the suspension's dashpots: give 'suspension "
+                               "PHI_M' as well", key);
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+  if (!films_) {
+    if (!suspension_)
+      error->fix_error(FLERR, this, "'films no' without 'suspension PHI_M': the fix would apply "
+                                    "nothing");
+    for (const char *key : {"cutoff", "roughness", "wall", "shear", "step"})
+      if (given_.count(key)) {
+        std::string msg = format("keyword '%s' sets the films, which 'films no' turns off", key);
+        error->fix_error(FLERR, this, msg.c_str());
+      }
+  }
   if (film_.shear && step_ == EXPLICIT)
     error->fix_error(FLERR, this, "keyword 'shear yes' needs step implicit or exponential: with "
                                   "the spins, a grain's shear films are too stiff for the "
@@ -170,9 +206,21 @@ void FixNearbedLubrication::init()
   neighbor->requests[irequest]->half = 0;
   neighbor->requests[irequest]->gran = 1;
 
+  if (suspension_) {
+    const char *name = nearbed::exchange::kPropertyVoidFraction;
+    fix_voidfraction_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(name, "property/atom", "scalar", 0, 0, style, false));
+    if (!fix_voidfraction_) {
+      std::string msg = format("suspension: needs the void fraction at each particle, the "
+                               "per-atom property %s that the coupling fills (fix nearbed/drag "
+                               "fluid coupled makes it); without the coupling define it, e.g. "
+                               "'fix eps all property/atom %s scalar yes no no 0.45'", name, name);
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+  }
   check_neighbor_list();
   moved_ = moved_bit();
-  if (step_ == EXPLICIT) check_time_step();
+  if (films_ && step_ == EXPLICIT) check_time_step();
 }
 
 void FixNearbedLubrication::init_list(int, NeighList *ptr)
@@ -183,9 +231,16 @@ void FixNearbedLubrication::init_list(int, NeighList *ptr)
 /* ----------------------------------------------------------------------
    the list holds the pairs within the contact distance plus the skin when it is built, and
    LIGGGHTS rebuilds it when an atom moved half the skin, which keeps it complete up to contact
-   only. A film reaches h_cut = cutoff R_eff beyond contact; the fix rebuilds the list when an
-   atom moved (skin - h_cut)/2, which keeps every pair within the cut-off in it.
+   only. A film reaches h_cut = cutoff R_eff beyond contact (the suspension's pairs `reach`
+   R_eff); the fix rebuilds the list when an atom moved (skin - h_cut)/2, which keeps every pair
+   within the larger of the two in it.
 ------------------------------------------------------------------------- */
+
+double FixNearbedLubrication::reach_over_r_eff() const
+{
+  const double films = films_ ? film_.cutoff : 0.0;
+  return suspension_ ? fmax(films, suspension_settings_.reach) : films;
+}
 
 void FixNearbedLubrication::check_neighbor_list()
 {
@@ -195,14 +250,17 @@ void FixNearbedLubrication::check_neighbor_list()
   double rmax = 0.0;
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // the largest R_eff of two particles is that of the two largest, R_max / 2
-  const double h_cut = film_.cutoff * 0.5 * rmax;
+  const double reach = reach_over_r_eff();
+  const double h_cut = reach * 0.5 * rmax;
   const double skin = neighbor->skin;
   if (!(h_cut < skin)) {
-    std::string msg = format("the neighbor skin %g does not reach the cut-off gap %g of the "
-                             "largest particles (cutoff %g x R_eff, R_eff = %g of two particles "
-                             "of radius %g): set a skin above %g (e.g. 'neighbor %g bin'), or a "
-                             "smaller cutoff", skin, h_cut, film_.cutoff, 0.5 * rmax, rmax, h_cut,
-                             2.0 * h_cut);
+    const bool films = films_ && film_.cutoff >= reach;
+    std::string msg = format("the neighbor skin %g does not reach the %s gap %g of the largest "
+                             "particles (%s %g x R_eff, R_eff = %g of two particles of radius "
+                             "%g): set a skin above %g (e.g. 'neighbor %g bin'), or a smaller %s",
+                             skin, films ? "cut-off" : "suspension's", h_cut,
+                             films ? "cutoff" : "reach", reach, 0.5 * rmax, rmax, h_cut,
+                             2.0 * h_cut, films ? "cutoff" : "reach");
     error->fix_error(FLERR, this, msg.c_str());
   }
   trigger_ = 0.5 * (skin - h_cut);
@@ -298,10 +356,17 @@ void FixNearbedLubrication::apply()
   sums_step_ = -1;
   pair_films_.clear();
   wall_films_.clear();
-  find_pair_films();
-  if (wall_) find_wall_films();
-  if (step_ != EXPLICIT) compute_loads();
-  apply_films();
+  if (films_) {
+    find_pair_films();
+    if (wall_) find_wall_films();
+    if (step_ != EXPLICIT) compute_loads();
+    apply_films();
+  }
+  if (suspension_) {
+    find_suspension_pairs();
+    compute_grain_damping();
+    solve_suspension();
+  }
 }
 
 //- Every pair of the group within the cut-off that this rank applies: with newton off a pair
@@ -534,11 +599,282 @@ void FixNearbedLubrication::apply_films()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the suspension's dashpots (nearbed_suspension_law.h): the pairs within the reach, each
+   grain's c_i from its solid fraction and its pairs, and the backward-Euler step of all the
+   dashpots together,
+       m_i u_i + dt sum_j c_ij n (n . (u_i - u_j)) = m_i v_i*,   F_i = -sum_j c_ij n (n . (u_i - u_j)),
+   v* the velocity the step gives the moving grains without them (v + dt f/m, as the films' step
+   takes it), the grains that no integrator moves at their velocity. A grain's dashpots are
+   stiff in a packed bed (dt/m sum_j c_ij of several), where a step of each pair on its own
+   would carry a fraction of the stress (a pair's step over 1 + D_i + D_j); solved together, a
+   steady shear carries all of it at any dt. The solve is conjugate gradients, preconditioned by
+   each grain's 3x3 diagonal block, to a residual of kSolveTolerance of the right-hand side; the
+   forces are evaluated pairwise on the solution, so that momentum is kept to round-off.
+------------------------------------------------------------------------- */
+
+namespace {
+constexpr double kSolveTolerance = 1e-8;
+constexpr int kSolveMaxIterations = 1000;
+}
+
+bool FixNearbedLubrication::moving(int i) const
+{
+  return (atom->mask[i] & groupbit) && (atom->mask[i] & moved_);
+}
+
+//- Every pair of the group within the reach (overlaps included) with a moving grain, its
+//  weight in `c` for now; each grain's sum of w r^2 over all its pairs (static ones as well),
+//  on its owner.
+void FixNearbedLubrication::find_suspension_pairs()
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool newton = force->newton_pair;
+  suspension_pairs_.clear();
+  grain_c_.assign(nall, 0.0);
+  for (int ii = 0; ii < list_->inum; ++ii) {
+    const int i = list_->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list_->firstneigh[i];
+    for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      const double r_eff = radius[i] * radius[j] / radsum;
+      const double reach = radsum + suspension_settings_.reach * r_eff;
+      if (rsq >= reach * reach || rsq == 0.0) continue;
+      const double r = sqrt(rsq);
+      const double w = suspension::weight(r - radsum, r_eff, suspension_settings_);
+      if (w == 0.0) continue;
+      grain_c_[i] += w * rsq;
+      if (j < nlocal || newton) grain_c_[j] += w * rsq;
+      if (moving(i) || moving(j))
+        suspension_pairs_.push_back(SuspensionPair{i, j, w, {dx / r, dy / r, dz / r}});
+    }
+  }
+  if (newton) communicate(COMM_GRAIN, true);
+}
+
+//- c_i of each local grain from its solid fraction 1 - eps and its sum, forward to the ghosts;
+//  then each pair's c_ij = w (c_i + c_j)/2.
+void FixNearbedLubrication::compute_grain_damping()
+{
+  const double *eps = fix_voidfraction_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (!(eps[i] >= 0.0 && eps[i] <= 1.0)) {
+      std::string msg = format("suspension: particle %d has the void fraction %g (per-atom "
+                               "property %s), expected a value in [0,1]", atom->tag[i], eps[i],
+                               nearbed::exchange::kPropertyVoidFraction);
+      error->one(FLERR, msg.c_str());
+    }
+    const double phi = 1.0 - eps[i];
+    const double r = atom->radius[i];
+    const double volume = 4.0 / 3.0 * M_PI * r * r * r;
+    const double eta = suspension::pair_viscosity(mu_, phi, suspension_settings_);
+    grain_c_[i] = suspension::grain_damping(eta, volume, phi, grain_c_[i]);
+  }
+  communicate(COMM_GRAIN, false);
+  for (SuspensionPair &p : suspension_pairs_)
+    p.c = suspension::pair_damping(p.c, grain_c_[p.i], grain_c_[p.j]);
+}
+
+//- The forward (owners to ghosts) or reverse (ghosts summed into their owners) communication of
+//  grain_c_ or of a vector of `width` values per atom.
+void FixNearbedLubrication::communicate(CommMode mode, bool reverse, std::vector<double> *x,
+                                        int width)
+{
+  comm_mode_ = mode;
+  comm_vector_ = x;
+  comm_width_ = width;
+  if (reverse) comm->reverse_comm_fix(this);
+  else comm->forward_comm_fix(this);
+  comm_mode_ = COMM_FILMS;
+  comm_vector_ = NULL;
+}
+
+//- out = M x + dt C x on the moving local grains (0 on the others), x on the ghosts as well
+//  (forwarded here from the owners).
+void FixNearbedLubrication::apply_suspension_operator(std::vector<double> &x,
+                                                      std::vector<double> &out)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool newton = force->newton_pair;
+  const double dt = update->dt;
+  communicate(COMM_VECTOR, false, &x);
+  out.assign(3 * nall, 0.0);
+  for (const SuspensionPair &p : suspension_pairs_) {
+    const double *xi = &x[3*p.i], *xj = &x[3*p.j];
+    const double along = dt * p.c * ((xi[0] - xj[0]) * p.n[0] + (xi[1] - xj[1]) * p.n[1]
+                                     + (xi[2] - xj[2]) * p.n[2]);
+    for (int d = 0; d < 3; ++d) out[3*p.i+d] += along * p.n[d];
+    if (p.j < nlocal || newton)
+      for (int d = 0; d < 3; ++d) out[3*p.j+d] -= along * p.n[d];
+  }
+  if (newton) communicate(COMM_VECTOR, true, &out);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!moving(i)) {
+      for (int d = 0; d < 3; ++d) out[3*i+d] = 0.0;
+      continue;
+    }
+    for (int d = 0; d < 3; ++d) out[3*i+d] += atom->rmass[i] * x[3*i+d];
+  }
+}
+
+//- a . b over the moving local grains, summed over the ranks
+double FixNearbedLubrication::dot_moving(const std::vector<double> &a,
+                                         const std::vector<double> &b) const
+{
+  double local = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (moving(i)) for (int d = 0; d < 3; ++d) local += a[3*i+d] * b[3*i+d];
+  double sum = 0.0;
+  MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+  return sum;
+}
+
+void FixNearbedLubrication::solve_suspension()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool newton = force->newton_pair;
+  const double dt = update->dt;
+  double **v = atom->v, **f = atom->f;
+
+  // v* of the moving grains, the velocity of the others; the solve starts from it
+  v_free_.assign(3 * nall, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    const double kick = moving(i) ? dt / atom->rmass[i] : 0.0;
+    for (int d = 0; d < 3; ++d) v_free_[3*i+d] = v[i][d] + kick * f[i][d];
+  }
+  u_ = v_free_;
+
+  // the preconditioner: m I + dt sum_j c n n^T of each moving grain, inverted
+  precond_.assign(6 * nall, 0.0);
+  for (const SuspensionPair &p : suspension_pairs_) {
+    const double n[3] = {p.n[0], p.n[1], p.n[2]};
+    const double b[6] = {n[0]*n[0], n[1]*n[1], n[2]*n[2], n[0]*n[1], n[0]*n[2], n[1]*n[2]};
+    for (int k = 0; k < 6; ++k) precond_[6*p.i+k] += dt * p.c * b[k];
+    if (p.j < nlocal || newton)
+      for (int k = 0; k < 6; ++k) precond_[6*p.j+k] += dt * p.c * b[k];
+  }
+  if (newton) communicate(COMM_VECTOR, true, &precond_, 6);
+  for (int i = 0; i < nlocal; ++i) {
+    double *a = &precond_[6*i];
+    if (!moving(i)) {
+      for (int k = 0; k < 6; ++k) a[k] = 0.0;
+      continue;
+    }
+    const double m = atom->rmass[i];
+    const double xx = a[0] + m, yy = a[1] + m, zz = a[2] + m, xy = a[3], xz = a[4], yz = a[5];
+    const double cxx = yy * zz - yz * yz, cxy = xz * yz - xy * zz, cxz = xy * yz - xz * yy;
+    const double det = xx * cxx + xy * cxy + xz * cxz;
+    a[0] = cxx / det;
+    a[1] = (xx * zz - xz * xz) / det;
+    a[2] = (xx * yy - xy * xy) / det;
+    a[3] = cxy / det;
+    a[4] = cxz / det;
+    a[5] = (xy * xz - xx * yz) / det;
+  }
+  auto precondition = [&](const std::vector<double> &in, std::vector<double> &out) {
+    out.assign(3 * nall, 0.0);
+    for (int i = 0; i < nlocal; ++i) {
+      const double *a = &precond_[6*i], *r = &in[3*i];
+      out[3*i] = a[0] * r[0] + a[3] * r[1] + a[4] * r[2];
+      out[3*i+1] = a[3] * r[0] + a[1] * r[1] + a[5] * r[2];
+      out[3*i+2] = a[4] * r[0] + a[5] * r[1] + a[2] * r[2];
+    }
+  };
+
+  // r = M v* - A u, with u = v*: -dt C v*
+  apply_suspension_operator(u_, ap_);
+  r_.assign(3 * nall, 0.0);
+  std::vector<double> &rhs = p_;  // M v*, in p_ until the directions need it
+  rhs.assign(3 * nall, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!moving(i)) continue;
+    for (int d = 0; d < 3; ++d) {
+      rhs[3*i+d] = atom->rmass[i] * v_free_[3*i+d];
+      r_[3*i+d] = rhs[3*i+d] - ap_[3*i+d];
+    }
+  }
+  precondition(rhs, z_);
+  const double scale = dot_moving(rhs, z_);
+  precondition(r_, z_);
+  double rz = dot_moving(r_, z_);
+  const double limit = kSolveTolerance * kSolveTolerance * scale;
+  p_ = z_;
+  int iterations = 0;
+  while (rz > limit) {
+    if (iterations == kSolveMaxIterations) {
+      std::string msg = format("suspension: the dashpots' step did not converge in %d "
+                               "iterations (residual %g of the right-hand side, tolerance %g)",
+                               kSolveMaxIterations, sqrt(rz / scale), kSolveTolerance);
+      error->all(FLERR, msg.c_str());
+    }
+    ++iterations;
+    apply_suspension_operator(p_, ap_);
+    const double alpha = rz / dot_moving(p_, ap_);
+    for (int i = 0; i < nlocal; ++i) {
+      if (!moving(i)) continue;
+      for (int d = 0; d < 3; ++d) {
+        u_[3*i+d] += alpha * p_[3*i+d];
+        r_[3*i+d] -= alpha * ap_[3*i+d];
+      }
+    }
+    precondition(r_, z_);
+    const double rz_next = dot_moving(r_, z_);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) p_[3*i+d] = z_[3*i+d] + beta * p_[3*i+d];
+  }
+  local_[SUSPENSION_ITERATIONS] = comm->me == 0 ? iterations : 0;
+
+  // the forces, pair by pair on the solution, and their power
+  communicate(COMM_VECTOR, false, &u_);
+  ap_.assign(3 * nall, 0.0);  // the ghosts' forces, for their owners (newton on)
+  for (const SuspensionPair &p : suspension_pairs_) {
+    const double *ui = &u_[3*p.i], *uj = &u_[3*p.j];
+    const double v_n = (ui[0] - uj[0]) * p.n[0] + (ui[1] - uj[1]) * p.n[1]
+                       + (ui[2] - uj[2]) * p.n[2];
+    const double fn = -p.c * v_n;
+    for (int d = 0; d < 3; ++d) f[p.i][d] += fn * p.n[d];
+    if (p.j < nlocal) {
+      for (int d = 0; d < 3; ++d) f[p.j][d] -= fn * p.n[d];
+    } else if (newton) {
+      for (int d = 0; d < 3; ++d) ap_[3*p.j+d] -= fn * p.n[d];
+    }
+    const double share = (p.j < nlocal || newton) ? 1.0 : 0.5;
+    local_[SUSPENSION_PAIRS] += share;
+    local_[SUSPENSION_POWER] += share * film::film_power(fn, v_n);
+  }
+  if (newton) {
+    communicate(COMM_VECTOR, true, &ap_);
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) f[i][d] += ap_[3*i+d];
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_mode_ == COMM_GRAIN) {
+    for (int i = first; i < first + n; ++i) buf[m++] = grain_c_[i];
+    return 1;
+  }
+  if (comm_mode_ == COMM_VECTOR) {
+    const std::vector<double> &x = *comm_vector_;
+    for (int i = first; i < first + n; ++i)
+      for (int d = 0; d < comm_width_; ++d) buf[m++] = x[comm_width_*i+d];
+    return comm_width_;
+  }
   const bool shear = film_.shear;
   if (reverse_load_) {
     for (int i = first; i < first + n; ++i) {
@@ -556,6 +892,16 @@ int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_mode_ == COMM_GRAIN) {
+    for (int k = 0; k < n; ++k) grain_c_[list[k]] += buf[m++];
+    return;
+  }
+  if (comm_mode_ == COMM_VECTOR) {
+    std::vector<double> &x = *comm_vector_;
+    for (int k = 0; k < n; ++k)
+      for (int d = 0; d < comm_width_; ++d) x[comm_width_*list[k]+d] += buf[m++];
+    return;
+  }
   const bool shear = film_.shear;
   if (reverse_load_) {
     for (int k = 0; k < n; ++k) {
@@ -572,6 +918,16 @@ void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
 {
   int m = 0;
+  if (comm_mode_ == COMM_GRAIN) {
+    for (int k = 0; k < n; ++k) buf[m++] = grain_c_[list[k]];
+    return 1;
+  }
+  if (comm_mode_ == COMM_VECTOR) {
+    const std::vector<double> &x = *comm_vector_;
+    for (int k = 0; k < n; ++k)
+      for (int d = 0; d < comm_width_; ++d) buf[m++] = x[comm_width_*list[k]+d];
+    return comm_width_;
+  }
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
     buf[m++] = load_[2*i];
@@ -587,6 +943,16 @@ int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
 void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_mode_ == COMM_GRAIN) {
+    for (int k = 0; k < n; ++k) grain_c_[first+k] = buf[m++];
+    return;
+  }
+  if (comm_mode_ == COMM_VECTOR) {
+    std::vector<double> &x = *comm_vector_;
+    for (int k = 0; k < n; ++k)
+      for (int d = 0; d < comm_width_; ++d) x[comm_width_*(first+k)+d] = buf[m++];
+    return;
+  }
   for (int k = 0; k < n; ++k) {
     const int i = first + k;
     load_[2*i] = buf[m++];
@@ -611,6 +977,9 @@ double FixNearbedLubrication::compute_vector(int n)
 double FixNearbedLubrication::memory_usage()
 {
   return sizeof(double) * (x_built_.capacity() + ghost_force_.capacity() + load_.capacity()
-                            + accel_.capacity())
-         + sizeof(PairFilm) * pair_films_.capacity() + sizeof(WallFilm) * wall_films_.capacity();
+                            + accel_.capacity() + grain_c_.capacity() + v_free_.capacity()
+                            + u_.capacity() + r_.capacity() + z_.capacity() + p_.capacity()
+                            + ap_.capacity() + precond_.capacity())
+         + sizeof(PairFilm) * pair_films_.capacity() + sizeof(WallFilm) * wall_films_.capacity()
+         + sizeof(SuspensionPair) * suspension_pairs_.capacity();
 }

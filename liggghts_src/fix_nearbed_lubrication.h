@@ -8,7 +8,10 @@
    the films (a granular neighbour list that it keeps complete up to the cut-off), takes each
    film through the implicit or the exponential step (the particles' loads and accelerations:
    a reverse and a forward communication) or as it is (step explicit), applies the force to
-   each pair once and sums what it reports.
+   each pair once and sums what it reports. With 'suspension PHI_M' it adds the suspension's
+   stress (nearbed_suspension_law.h) as central dashpots between neighbours, through a
+   backward-Euler step of all of them together (a conjugate-gradient solve over the ranks), on
+   the solid fraction 1 - nearbed_voidfraction at each grain.
 
    Doc page: doc/fix_nearbed_lubrication.txt (every error of the fix is listed there)
 ---------------------------------------------------------------------- */
@@ -24,6 +27,7 @@ FixStyle(nearbed/lubrication,FixNearbedLubrication)
 
 #include "fix.h"
 #include "nearbed_lubrication_law.h"
+#include "nearbed_suspension_law.h"
 #include <set>
 #include <string>
 #include <vector>
@@ -33,9 +37,11 @@ namespace LAMMPS_NS {
 class FixNearbedLubrication : public Fix {
  public:
   //- Elements of the global vector (1-based in f_ID[i]): the films between particles and on
-  //  the wall at the last step, the power they dissipated, and the shear films held at their
-  //  cap (shear yes).
-  enum Element { PAIR_FILMS, WALL_FILMS, POWER, CAPPED_SHEAR_FILMS, NELEMENTS };
+  //  the wall at the last step, the power they dissipated, the shear films held at their cap
+  //  (shear yes); the suspension's pairs, the power of its dashpots and the iterations of its
+  //  solve (suspension).
+  enum Element { PAIR_FILMS, WALL_FILMS, POWER, CAPPED_SHEAR_FILMS, SUSPENSION_PAIRS,
+                 SUSPENSION_POWER, SUSPENSION_ITERATIONS, NELEMENTS };
 
   FixNearbedLubrication(class LAMMPS *, int, char **);
   ~FixNearbedLubrication();
@@ -54,6 +60,9 @@ class FixNearbedLubrication : public Fix {
   void unpack_comm(int, int, double *);
   double memory_usage();
 
+  //- the suspension's dashpots read the per-atom void fraction (the coupling sends it then)
+  bool reads_void_fraction() const { return suspension_; }
+
  private:
   // settings
   double mu_;
@@ -63,6 +72,10 @@ class FixNearbedLubrication : public Fix {
   enum Step { IMPLICIT, EXPLICIT, EXPONENTIAL };
   Step step_;      // step implicit (the default), explicit or exponential
   std::set<std::string> given_;
+  bool films_;        // films yes (the default) | no
+  bool suspension_;   // suspension PHI_M given
+  nearbed::suspension::Settings suspension_settings_;
+  class FixPropertyAtom *fix_voidfraction_;
 
   // the neighbour list, kept complete up to the cut-off: positions of the local atoms at its
   // last build, and the distance an atom may move before the list is rebuilt
@@ -89,6 +102,22 @@ class FixNearbedLubrication : public Fix {
   int moved_;            // group bits of the integrated atoms (set at init)
   bool reverse_load_;    // the reverse communication carries the load (else the forces)
 
+  // the suspension's dashpots of this step: pairs (atoms, weight then coefficient c_ij, unit
+  // normal from j to i); per atom (local and ghost) the grain's sum of w r^2, then its c_i; and
+  // the vectors of the solve (3 per atom): the velocity the step gives without the dashpots,
+  // the solution, the residual, the preconditioned residual, the direction and the operator on
+  // it; the preconditioner, each moving grain's 3x3 diagonal block inverted (6 values)
+  struct SuspensionPair { int i, j; double c, n[3]; };
+  std::vector<SuspensionPair> suspension_pairs_;
+  std::vector<double> grain_c_;
+  std::vector<double> v_free_, u_, r_, z_, p_, ap_, precond_;
+  // what a communication of the fix carries: the films' data, grain_c_, or a vector of
+  // comm_width_ values per atom
+  enum CommMode { COMM_FILMS, COMM_GRAIN, COMM_VECTOR };
+  CommMode comm_mode_;
+  std::vector<double> *comm_vector_;
+  int comm_width_;
+
   // per step on this rank: films between particles (a film with a ghost atom counts half with
   // newton off, both ranks see it), films on the wall, dissipated power; reduced on demand
   double local_[NELEMENTS];
@@ -97,6 +126,7 @@ class FixNearbedLubrication : public Fix {
 
   void parse_arguments(int narg, char **arg);
   void check_neighbor_list();
+  double reach_over_r_eff() const;
   void check_time_step();
   int moved_bit() const;
   void store_positions();
@@ -105,6 +135,13 @@ class FixNearbedLubrication : public Fix {
   void find_wall_films();
   void compute_loads();
   void apply_films();
+  void find_suspension_pairs();
+  void compute_grain_damping();
+  void solve_suspension();
+  bool moving(int i) const;
+  void apply_suspension_operator(std::vector<double> &x, std::vector<double> &out);
+  void communicate(CommMode mode, bool reverse, std::vector<double> *x = NULL, int width = 3);
+  double dot_moving(const std::vector<double> &a, const std::vector<double> &b) const;
   nearbed::lubrication::StepCoefficients step_coefficients(double c, double load_i,
                                                            double load_j) const;
   double shear_force(const double *v_i, const double *w_i, const double *a_i, double r_i,

@@ -11,6 +11,11 @@ target_include_directories(test_lubrication_law PRIVATE ${PROJECT_SOURCE_DIR}/li
 target_link_libraries(test_lubrication_law PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_lubrication_law PROPERTIES LABELS "unit")
 
+add_executable(test_suspension_law unit/test_suspension_law.cpp)
+target_include_directories(test_suspension_law PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_src)
+target_link_libraries(test_suspension_law PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_suspension_law PROPERTIES LABELS "unit")
+
 add_executable(test_drag_batch unit/test_drag_batch.cpp
                ${PROJECT_SOURCE_DIR}/liggghts_src/nearbed_drag_batch.cpp
                ${PROJECT_SOURCE_DIR}/liggghts_src/nearbed_drag_batch_avx2.cpp)

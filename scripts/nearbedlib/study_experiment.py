@@ -131,6 +131,14 @@ VARIANTS = {
     "layers-poly": (LAYERS + ["-poly", "0.1"],
                     "the case's defaults on a bed of diameters D (1 +- 0.1), five sizes (the "
                     "monodisperse bed layers under the flow)"),
+    "layers-suspension": (LAYERS + ["-suspension", "1"],
+                          "the case's defaults with the suspension's stress between neighbours "
+                          "(Boyer et al. less Einstein's term, fix nearbed/lubrication "
+                          "suspension), no films"),
+    "layers-lubrication-shear-suspension": (LAYERS + ["-lubrication", "1", "-lubshear", "1",
+                                                      "-suspension", "1"],
+                                            "the case's defaults with both films and the "
+                                            "suspension's stress"),
     "layers-lubrication-shear-standard": (LAYERS + ["-lubrication", "1", "-lubshear", "1",
                                                     "-model", "standard"],
                                           "the same with the free sphere's drag"),

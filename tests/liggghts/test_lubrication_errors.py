@@ -38,6 +38,25 @@ ARGUMENTS = [
     ("mu 0.1 shear yes step explicit",
      "keyword 'shear yes' needs step implicit or exponential: with the spins, a grain's shear "
      "films are too stiff for the explicit step at the roughness (3.5 c_t dt/m over its films)"),
+    ("mu 0.1 films", "keyword 'films': missing value(s), expected yes or no"),
+    ("mu 0.1 films off", "keyword 'films': expected yes or no, got 'off'"),
+    ("mu 0.1 films no", "'films no' without 'suspension PHI_M': the fix would apply nothing"),
+    ("mu 0.1 films no suspension 0.585 shear yes",
+     "keyword 'shear' sets the films, which 'films no' turns off"),
+    ("mu 0.1 films no suspension 0.585 cutoff 0.2",
+     "keyword 'cutoff' sets the films, which 'films no' turns off"),
+    ("mu 0.1 suspension 1", "keyword 'suspension': expected a maximum packing PHI_M in (0,1), "
+                            "got '1'"),
+    ("mu 0.1 suspension", "keyword 'suspension': missing value(s), expected a maximum packing "
+                          "PHI_M in (0,1)"),
+    ("mu 0.1 suspension 0.585 cap 1.2", "keyword 'cap': expected a cap of phi/phi_m in (0,1), "
+                                        "got '1.2'"),
+    ("mu 0.1 suspension 0.585 reach 0", "keyword 'reach': expected a positive gap over R_eff, "
+                                        "got '0'"),
+    ("mu 0.1 reach 0.5", "keyword 'reach' sets the suspension's dashpots: give 'suspension "
+                         "PHI_M' as well"),
+    ("mu 0.1 cap 0.9", "keyword 'cap' sets the suspension's dashpots: give 'suspension PHI_M' "
+                       "as well"),
     ("mu 0.1 colour red", "unknown keyword 'colour'"),
 ]
 
@@ -99,3 +118,33 @@ def test_needs_a_granular_pair_style(tmp_path):
     assert out.returncode != 0
     assert (PREFIX + "needs a granular pair style (pair_style gran ...): its neighbour cut-off, "
             "the contact distance plus the skin, is the list the films are found in") in out.stdout
+
+
+def test_suspension_needs_the_void_fraction(tmp_path):
+    out = lc.run(one_sphere(box_header(), "mu 0.1 suspension 0.585"), tmp_path, check=False)
+    assert out.returncode != 0
+    assert (PREFIX + "suspension: needs the void fraction at each particle, the per-atom "
+            "property nearbed_voidfraction that the coupling fills (fix nearbed/drag fluid "
+            "coupled makes it); without the coupling define it, e.g. 'fix eps all property/atom "
+            "nearbed_voidfraction scalar yes no no 0.45'") in out.stdout, out.stdout[-2000:]
+
+
+def test_suspension_refuses_a_void_fraction_out_of_range(tmp_path):
+    eps = "fix eps all property/atom nearbed_voidfraction scalar yes no no 1.5\n"
+    out = lc.run(one_sphere(box_header(), "mu 0.1 suspension 0.585", extra=eps), tmp_path,
+                 check=False)
+    assert out.returncode != 0
+    assert ("suspension: particle 1 has the void fraction 1.5 (per-atom property "
+            "nearbed_voidfraction), expected a value in [0,1]") in out.stdout, out.stdout[-2000:]
+
+
+def test_skin_must_reach_the_suspensions_reach(tmp_path):
+    # reach 1 x R_eff = 2.5e-4 m of two spheres of radius 5e-4 m, beyond the skin of 2e-4 m
+    eps = "fix eps all property/atom nearbed_voidfraction scalar yes no no 0.5\n"
+    out = lc.run(one_sphere(box_header(), "mu 0.1 suspension 0.585 reach 1", extra=eps),
+                 tmp_path, check=False)
+    assert out.returncode != 0
+    assert (PREFIX + "the neighbor skin 0.0002 does not reach the suspension's gap 0.00025 of "
+            "the largest particles (reach 1 x R_eff, R_eff = 0.00025 of two particles of radius "
+            "0.0005): set a skin above 0.00025 (e.g. 'neighbor 0.0005 bin'), or a smaller "
+            "reach") in out.stdout, out.stdout[-2000:]

@@ -91,6 +91,9 @@ public:
         bool fluidCoupled;
         bool bedCoupled;
         bool usesVoidFraction;
+        //- Another fix reads the void fraction at the particles (the
+        //  suspension's dashpots of fix nearbed/lubrication)
+        bool othersReadVoidFraction;
         bool usesBed;
         //- The fix reads the bed elevation (its law, or keyword buried)
         bool needsBed;

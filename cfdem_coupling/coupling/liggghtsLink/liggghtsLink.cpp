@@ -21,6 +21,7 @@
 #include "domain.h"
 #include "fix_gravity.h"
 #include "fix_nearbed_drag.h"
+#include "fix_nearbed_lubrication.h"
 #include "fix_property_atom.h"
 #include "force.h"
 #include "group.h"
@@ -407,6 +408,13 @@ liggghtsLink::fixInfo liggghtsLink::dragFix() const
     info.fluidCoupled = fix_->fluid_is_coupled();
     info.bedCoupled = fix_->bed_is_coupled();
     info.usesVoidFraction = fix_->uses_void_fraction();
+    info.othersReadVoidFraction = false;
+    for (int k = 0; k < lmp_->modify->nfix; ++k)
+    {
+        const FixNearbedLubrication* lub =
+            dynamic_cast<const FixNearbedLubrication*>(lmp_->modify->fix[k]);
+        if (lub && lub->reads_void_fraction()) info.othersReadVoidFraction = true;
+    }
     info.usesBed = fix_->uses_bed();
     info.needsBed = fix_->needs_bed();
     info.bedSource = fix_->bed_source_name();

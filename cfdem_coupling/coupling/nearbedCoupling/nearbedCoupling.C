@@ -452,9 +452,13 @@ void Foam::nearbedCoupling::selectInputs
             fix_.rhoFluid*fix_.nu, fix_.nu
         );
     inputs_.append(velocityInput_);
-    // What the fix's law does not read is not sent (its property keeps its
-    // default, 1 for the void fraction), unless allInputs
-    if (settings_.allInputs || fix_.usesVoidFraction)
+    // What no fix reads is not sent (its property keeps its default, 1 for
+    // the void fraction), unless allInputs
+    if
+    (
+        settings_.allInputs || fix_.usesVoidFraction
+     || fix_.othersReadVoidFraction
+    )
     {
         particleVoidFraction* eps =
             new particleVoidFraction(voidfraction_, interpolation_());

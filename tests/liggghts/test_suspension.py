@@ -1,0 +1,145 @@
+"""fix nearbed/lubrication's suspension dashpots ('suspension PHI_M') in LIGGGHTS runs, against
+the decay of a shear wave in a face-centred cubic lattice worked out here by hand
+(doc/fix_nearbed_lubrication.txt, "Suspension"):
+
+The dashpot of a pair, c_ij = w (c_i + c_j)/2 with c_i = 30 eta_p V / (phi sum_j w r^2) and
+eta_p = mu (5/2) phi (phi/phi_m) / (1 - phi/phi_m) (Boyer, Guazzelli & Pouliquen 2011, less
+Einstein's term), is the same for the 12 neighbours of a lattice grain at one gap:
+c = 30 eta_p V / (12 phi r^2). In a wave u_x = U sin(k z) over the (100) planes (spacing
+delta = a/2, a the cube's edge) the 4 neighbours at (+-1, 0, +-1) a/2 have n_x^2 = 1/2 and the
+others none (in their own plane, or n_x = 0), so that
+
+    m du_i/dt = -c (2 u_i - u(z + delta) - u(z - delta)),   the rate  lambda = 4 (c/m) sin^2(k delta/2)
+
+(the continuum limit: (5/4) eta_p k^2 / (rho phi), 5/4 the lattice's <n_x^2 n_z^2> over the
+isotropic 1/15). The fix's backward-Euler step of all the dashpots together gives each step
+the factor 1/(1 + lambda dt), however stiff a grain's dashpots are (dt/m sum_j c = 16 here at
+the long step); the planes at the wave's nodes held still (no integrator) do not change it.
+The same on 1 and 2 ranks, newton off and on, and the forces sum to zero.
+"""
+import math
+import re
+
+import numpy as np
+import pytest
+
+import liggghts_case as lc
+from test_lubrication import DENSITY, GRAN, MU, R
+
+PHI = 0.5           # the solid fraction the grains read (nearbed_voidfraction 0.5)
+PHI_M = 0.585
+GAP = 0.2           # the lattice's gap over R_eff, inside the default reach 0.5
+CELLS = (3, 3, 8)   # cubes of the lattice along x, y, z; the wave spans z once
+AMPLITUDE = 1e-5    # m/s: the grains move 1e-7 m, 4e-3 of the gap
+COLS = ["id", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz"]
+
+
+def lattice():
+    r_eff = R / 2
+    nn = 2 * R + GAP * r_eff               # the nearest neighbours' distance
+    a = nn * math.sqrt(2)
+    basis = [(0, 0, 0), (0.5, 0.5, 0), (0.5, 0, 0.5), (0, 0.5, 0.5)]
+    atoms = [((i + b[0]) * a, (j + b[1]) * a, (k + b[2]) * a)
+             for i in range(CELLS[0]) for j in range(CELLS[1]) for k in range(CELLS[2])
+             for b in basis]
+    return a, nn, atoms
+
+
+def expected_factor(dt):
+    """1/(1 + lambda dt) of the wave, from the closed form above."""
+    a, nn, _ = lattice()
+    volume = 4 / 3 * math.pi * R ** 3
+    x = PHI / PHI_M
+    eta_p = MU * 2.5 * PHI * x / (1 - x)
+    c = 30 * eta_p * volume / (12 * PHI * nn ** 2)
+    k = 2 * math.pi / (CELLS[2] * a)
+    rate = 4 * c / (DENSITY * volume) * math.sin(k * a / 4) ** 2
+    return 1 / (1 + rate * dt), c * dt / (DENSITY * volume)
+
+
+def script(dt, steps, processors="* * *", newton="off", hold_nodes=False):
+    a, _, atoms = lattice()
+    box = [CELLS[0] * a, CELLS[1] * a, CELLS[2] * a]
+    head = lc.header((0, box[0], 0, box[1], 0, box[2]), boundary="p p p", skin=0.4 * R,
+                     processors=processors).replace("newton off", f"newton {newton}")
+    lines = [head + GRAN.format(tangential="history" if newton == "off" else "no_history")]
+    k = 2 * math.pi / box[2]
+    for x in atoms:
+        lines.append(f"create_atoms 1 single {x[0]!r} {x[1]!r} {x[2]!r} units box")
+    lines.append(f"set group all diameter {2 * R!r} density {DENSITY}")
+    for i, x in enumerate(atoms, start=1):
+        lines.append(f"set atom {i} vx {AMPLITUDE * math.sin(k * x[2])!r} vy 0.0 vz 0.0")
+    # the wave's nodes, z = 0 and z = box/2, held still
+    node = [i for i, x in enumerate(atoms, start=1)
+            if hold_nodes and min(abs(x[2]), abs(x[2] - box[2] / 2)) < 1e-9]
+    if node:
+        lines.append("group nodes id " + " ".join(map(str, node)))
+        lines.append("group free subtract all nodes")
+        lines.append("set group nodes vx 0.0")
+    lines += [
+        f"fix eps all property/atom nearbed_voidfraction scalar yes no no {1 - PHI}",
+        f"timestep {dt!r}",
+        "fix move {} nve/sphere".format("free" if node else "all"),
+        f"fix lub all nearbed/lubrication mu {MU} films no suspension {PHI_M}",
+        lc.dump_line(1, "dump.f", COLS),
+        "thermo_style custom step f_lub[5] f_lub[7]",
+        "thermo 1",
+        f"run {steps}",
+        'print "suspension $(f_lub[5]) $(f_lub[6]) $(f_lub[7])"',
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def run(workdir, dt, steps=12, nprocs=1, **kw):
+    workdir.mkdir(exist_ok=True)
+    out = lc.run(script(dt, steps, **kw), workdir, nprocs=nprocs)
+    frames = lc.read_dump(workdir / "dump.f")
+    m = re.search(r"^suspension (\S+) (\S+) (\S+)$", out.stdout, re.M)
+    return frames, tuple(float(g) for g in m.groups())
+
+
+def amplitudes(frames):
+    """The wave's amplitude in each frame: (2/N) sum vx sin(k z)."""
+    a, _, _ = lattice()
+    k = 2 * math.pi / (CELLS[2] * a)
+    return np.array([2 * np.mean(f["vx"] * np.sin(k * f["z"])) for _, f in frames])
+
+
+@pytest.mark.parametrize("dt", [1e-3, 2e-5])
+def test_shear_wave_decays_by_the_backward_euler_factor(tmp_path, dt):
+    factor, pair_ratio = expected_factor(dt)
+    frames, (pairs, power, iterations) = run(tmp_path / "run", dt)
+    amp = amplitudes(frames)
+    steps = np.array([s for s, _ in frames])
+    measured = (amp[-1] / amp[1]) ** (1 / (steps[-1] - steps[1]))
+    assert measured == pytest.approx(factor, rel=1e-6), (measured, factor, pair_ratio)
+    assert pairs == 12 * len(lattice()[2]) / 2
+    assert power > 0
+    if dt == 1e-3:
+        assert 12 * pair_ratio > 10     # a stiff network: dt/m sum_j c of each grain
+        assert iterations > 1
+    # the motion stays the wave's: a z velocity only of the order of the pairs' turn as the
+    # planes slide (a displacement over the distance of 1e-4), forces that sum to zero
+    last = frames[-1][1]
+    assert np.max(np.abs(last["vz"])) < 1e-4 * AMPLITUDE
+    for d in ("fx", "fy", "fz"):
+        assert abs(np.sum(last[d])) < 1e-9 * np.max(np.abs(last["fx"]))
+
+
+def test_held_nodes_leave_the_wave_as_it_is(tmp_path):
+    factor, _ = expected_factor(1e-3)
+    frames, _ = run(tmp_path / "run", 1e-3, hold_nodes=True)
+    amp = amplitudes(frames)
+    measured = (amp[-1] / amp[1]) ** (1 / (len(amp) - 2))
+    assert measured == pytest.approx(factor, rel=1e-6)
+
+
+@pytest.mark.parametrize("newton", ["off", "on"])
+def test_two_ranks_give_the_same_velocities(tmp_path, newton):
+    one, _ = run(tmp_path / "one", 1e-3, nprocs=1, newton=newton)
+    two, counts = run(tmp_path / "two", 1e-3, nprocs=2, processors="1 1 2", newton=newton)
+    assert counts[0] == 12 * len(lattice()[2]) / 2
+    for (s1, f1), (s2, f2) in zip(one, two):
+        assert s1 == s2
+        # the solve ends at 1e-8 of its right-hand side, in another order of sums on 2 ranks
+        np.testing.assert_allclose(f2["vx"], f1["vx"], rtol=0, atol=1e-8 * AMPLITUDE)
