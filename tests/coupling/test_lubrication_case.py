@@ -78,3 +78,29 @@ def test_longer_cutoff_grows_the_skin_and_friction_reaches_the_contacts(tmp_path
                       + " ".join([number] * 4) + "$", log, re.M)
     assert fric and {float(v) for v in fric[-1]} == {0.15}
     assert "transport rate" in out.stdout
+
+
+@pytest.mark.parametrize("options", [[], ["-lubrication", "1", "-lubshear", "1"]])
+def test_suspension_option_sets_up_the_dashpots_on_the_coupled_void_fraction(tmp_path, options):
+    """-suspension 1, alone (films no, the wet restitution kept) or beside both films: the fix
+    gets Boyer et al.'s phi_m 0.585, the reach 0.5 and the cap 0.95; the coupling sends it the
+    void fraction (which the case's law A2 does not read: were it not sent, every grain would
+    read eps = 1, phi = 0, and the dashpots would be zero, their solve taking no iteration)."""
+    case = bedload_runs.fresh_copy(tmp_path / "bedload")
+    out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-suspension", "1"]
+                                  + options)
+    assert out.returncode == 0, out.stdout[-3000:]
+    log = (case / "DEM" / "log.liggghts").read_text()
+    films = "-lubrication" in options
+    fix = re.findall(r"^fix lub all nearbed/lubrication mu \S+ (.*)$", log, re.M)[-1]
+    assert fix.endswith("suspension 0.585 reach 0.5 cap 0.95")
+    assert fix.startswith("cutoff 0.1") if films else fix.startswith("films no ")
+    assert ("e=0.97" if films else "e=0.1 ") in log
+    assert re.search(r"^\s+to the particles\s+nearbed_uf nearbed_voidfraction ",
+                     (case / "CFD" / "log.nearbedFoam").read_text(), re.M)
+    lines = log.splitlines()
+    last = max(k for k, l in enumerate(lines) if l.split()[:3] == ["Step", "Time", "Atoms"])
+    assert lines[last].split()[-2:] == ["lub[5]", "lub[7]"]
+    pairs, iterations = (float(x) for x in lines[last + 1].split()[-2:])
+    assert pairs > 1000 and iterations >= 1
+    assert "transport rate" in out.stdout
