@@ -8,12 +8,14 @@ import os
 import shlex
 import subprocess
 
+import numpy as np
+
 from . import (bed, bench_accuracy, bench_coupling, bench_foam, bench_liggghts, bench_skips,
                bench_step_cost,
                bench_stability, case_settings, channel, ensemble, environment, foam_case,
                held_bed,
                resolved_cli, study_experiment, study_filter, study_fixed_particle, study_pressure_force,
-               study_settling, sweep_bedload, transport_report, validate)
+               study_settling, suspension_fabric, sweep_bedload, transport_report, validate)
 
 
 def absolute_path(path):
@@ -55,6 +57,12 @@ def cmd_bed(args):
         raise SystemExit(f"nearbed bed: {err}")
     print(f"nearbed bed: {args.data}")
     print(bed.report(props))
+    if args.suspension_fabric:
+        data = bed.read_data(args.data)
+        d = float(np.mean(data["diameter"]))
+        top = props["zsurf"] - d
+        edges = props["zfrozen"] + d * np.arange(0.0, (top - props["zfrozen"]) / d + 1e-9, 1.0)
+        print(suspension_fabric.report(suspension_fabric.slab_viscosities(data, edges), d))
     if args.include:
         with open(args.include, "w") as f:
             f.write(bed.include_text(props, os.path.basename(args.data)))
@@ -193,6 +201,10 @@ def main(argv):
                     help="also write the properties as LIGGGHTS variables to this file")
     bd.add_argument("--frozen-type", type=int, default=2,
                     help="atom type of the frozen bottom (default 2)")
+    bd.add_argument("--suspension-fabric", action="store_true",
+                    help="also the viscosity that fix nearbed/lubrication's suspension dashpots "
+                         "give the bed's fabric, over eta_p, in slabs of 1 D up to 1 D below "
+                         "its surface")
     bd.set_defaults(func=cmd_bed)
     ci = sub.add_parser("channel-init", help="set 0/U of an OpenFOAM case to the laminar "
                                              "clear-channel profile above a bed surface")
