@@ -39,7 +39,7 @@ using nearbed::keywords::require_or_stop;
 FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   mu_(0.0), wall_(false), wall_z_(0.0), step_(IMPLICIT), films_(true), suspension_(false),
-  fix_voidfraction_(NULL), list_(NULL), trigger_(0.0), sums_step_(-1), moved_(0),
+  fix_voidfraction_(NULL), fix_last_change_(NULL), list_(NULL), trigger_(0.0), sums_step_(-1), moved_(0),
   reverse_load_(false), comm_mode_(COMM_FILMS), comm_vector_(NULL), comm_width_(3)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = sums_[k] = 0.0;
@@ -185,6 +185,25 @@ int FixNearbedLubrication::setmask()
   return PRE_FINAL_INTEGRATE | POST_INTEGRATE | PRE_NEIGHBOR;
 }
 
+//- the per-atom store of the dashpots' last velocity change, made with the fix (before a
+//  read_restart's data is handed out) or found again after a restart
+FixPropertyAtom *FixNearbedLubrication::find_last_change(bool create)
+{
+  const char *name = "nearbed_suspension_change";
+  FixPropertyAtom *f = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(name, "property/atom", "vector", 3, 0, style, false));
+  if (f || !create) return f;
+  std::string fixid = std::string(id) + "_change";
+  const char *fixarg[11] = {fixid.c_str(), "all", "property/atom", name, "vector", "yes", "no",
+                            "no", "0.", "0.", "0."};
+  return modify->add_fix_property_atom(11, const_cast<char **>(fixarg), style);
+}
+
+void FixNearbedLubrication::post_create()
+{
+  if (suspension_) fix_last_change_ = find_last_change(true);
+}
+
 void FixNearbedLubrication::init()
 {
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -217,6 +236,10 @@ void FixNearbedLubrication::init()
                                "'fix eps all property/atom %s scalar yes no no 0.45'", name, name);
       error->fix_error(FLERR, this, msg.c_str());
     }
+    fix_last_change_ = find_last_change(false);
+    if (!fix_last_change_)
+      error->fix_error(FLERR, this, "suspension: its per-atom property nearbed_suspension_change "
+                                    "was deleted; define the fix again");
   }
   check_neighbor_list();
   moved_ = moved_bit();
@@ -623,6 +646,17 @@ bool FixNearbedLubrication::moving(int i) const
   return (atom->mask[i] & groupbit) && (atom->mask[i] & moved_);
 }
 
+void FixNearbedLubrication::find_moving()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  is_moving_.resize(nall);
+  moving_local_.clear();
+  for (int i = 0; i < nall; ++i) {
+    is_moving_[i] = moving(i);
+    if (i < nlocal && is_moving_[i]) moving_local_.push_back(i);
+  }
+}
+
 //- Every pair of the group within the reach (overlaps included) with a moving grain, its
 //  weight in `c` for now; each grain's sum of w r^2 over all its pairs (static ones as well),
 //  on its owner.
@@ -635,6 +669,7 @@ void FixNearbedLubrication::find_suspension_pairs()
   const bool newton = force->newton_pair;
   suspension_pairs_.clear();
   grain_c_.assign(nall, 0.0);
+  find_moving();
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
@@ -653,7 +688,7 @@ void FixNearbedLubrication::find_suspension_pairs()
       if (w == 0.0) continue;
       grain_c_[i] += w * rsq;
       if (j < nlocal || newton) grain_c_[j] += w * rsq;
-      if (moving(i) || moving(j))
+      if (is_moving_[i] || is_moving_[j])
         suspension_pairs_.push_back(SuspensionPair{i, j, w, {dx / r, dy / r, dz / r}});
     }
   }
@@ -717,13 +752,11 @@ void FixNearbedLubrication::apply_suspension_operator(std::vector<double> &x,
       for (int d = 0; d < 3; ++d) out[3*p.j+d] -= along * p.n[d];
   }
   if (newton) communicate(COMM_VECTOR, true, &out);
-  for (int i = 0; i < nlocal; ++i) {
-    if (!moving(i)) {
-      for (int d = 0; d < 3; ++d) out[3*i+d] = 0.0;
-      continue;
-    }
-    for (int d = 0; d < 3; ++d) out[3*i+d] += atom->rmass[i] * x[3*i+d];
-  }
+  for (int i = 0; i < nlocal; ++i)
+    if (!is_moving_[i]) out[3*i] = out[3*i+1] = out[3*i+2] = 0.0;
+  const double *rmass = atom->rmass;
+  for (int i : moving_local_)
+    for (int d = 0; d < 3; ++d) out[3*i+d] += rmass[i] * x[3*i+d];
 }
 
 //- a . b over the moving local grains, summed over the ranks
@@ -731,8 +764,8 @@ double FixNearbedLubrication::dot_moving(const std::vector<double> &a,
                                          const std::vector<double> &b) const
 {
   double local = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (moving(i)) for (int d = 0; d < 3; ++d) local += a[3*i+d] * b[3*i+d];
+  for (int i : moving_local_)
+    local += a[3*i] * b[3*i] + a[3*i+1] * b[3*i+1] + a[3*i+2] * b[3*i+2];
   double sum = 0.0;
   MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
   return sum;
@@ -745,13 +778,19 @@ void FixNearbedLubrication::solve_suspension()
   const double dt = update->dt;
   double **v = atom->v, **f = atom->f;
 
-  // v* of the moving grains, the velocity of the others; the solve starts from it
+  // v* of the moving grains, the velocity of the others; the solve starts from v* and the
+  // grain's velocity change by the dashpots at its last step
+  double **last = fix_last_change_->array_atom;
   v_free_.assign(3 * nall, 0.0);
+  u_.assign(3 * nall, 0.0);
   for (int i = 0; i < nlocal; ++i) {
-    const double kick = moving(i) ? dt / atom->rmass[i] : 0.0;
-    for (int d = 0; d < 3; ++d) v_free_[3*i+d] = v[i][d] + kick * f[i][d];
+    const bool moves = is_moving_[i];
+    const double kick = moves ? dt / atom->rmass[i] : 0.0;
+    for (int d = 0; d < 3; ++d) {
+      v_free_[3*i+d] = v[i][d] + kick * f[i][d];
+      u_[3*i+d] = v_free_[3*i+d] + (moves ? last[i][d] : 0.0);
+    }
   }
-  u_ = v_free_;
 
   // the preconditioner: m I + dt sum_j c n n^T of each moving grain, inverted
   precond_.assign(6 * nall, 0.0);
@@ -765,7 +804,7 @@ void FixNearbedLubrication::solve_suspension()
   if (newton) communicate(COMM_VECTOR, true, &precond_, 6);
   for (int i = 0; i < nlocal; ++i) {
     double *a = &precond_[6*i];
-    if (!moving(i)) {
+    if (!is_moving_[i]) {
       for (int k = 0; k < 6; ++k) a[k] = 0.0;
       continue;
     }
@@ -790,13 +829,12 @@ void FixNearbedLubrication::solve_suspension()
     }
   };
 
-  // r = M v* - A u, with u = v*: -dt C v*
+  // r = M v* - A u
   apply_suspension_operator(u_, ap_);
   r_.assign(3 * nall, 0.0);
   std::vector<double> &rhs = p_;  // M v*, in p_ until the directions need it
   rhs.assign(3 * nall, 0.0);
-  for (int i = 0; i < nlocal; ++i) {
-    if (!moving(i)) continue;
+  for (int i : moving_local_) {
     for (int d = 0; d < 3; ++d) {
       rhs[3*i+d] = atom->rmass[i] * v_free_[3*i+d];
       r_[3*i+d] = rhs[3*i+d] - ap_[3*i+d];
@@ -819,8 +857,7 @@ void FixNearbedLubrication::solve_suspension()
     ++iterations;
     apply_suspension_operator(p_, ap_);
     const double alpha = rz / dot_moving(p_, ap_);
-    for (int i = 0; i < nlocal; ++i) {
-      if (!moving(i)) continue;
+    for (int i : moving_local_) {
       for (int d = 0; d < 3; ++d) {
         u_[3*i+d] += alpha * p_[3*i+d];
         r_[3*i+d] -= alpha * ap_[3*i+d];
@@ -834,6 +871,9 @@ void FixNearbedLubrication::solve_suspension()
       for (int d = 0; d < 3; ++d) p_[3*i+d] = z_[3*i+d] + beta * p_[3*i+d];
   }
   local_[SUSPENSION_ITERATIONS] = comm->me == 0 ? iterations : 0;
+  for (int i = 0; i < nlocal; ++i)
+    for (int d = 0; d < 3; ++d)
+      last[i][d] = is_moving_[i] ? u_[3*i+d] - v_free_[3*i+d] : 0.0;
 
   // the forces, pair by pair on the solution, and their power
   communicate(COMM_VECTOR, false, &u_);

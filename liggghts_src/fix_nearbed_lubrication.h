@@ -46,6 +46,7 @@ class FixNearbedLubrication : public Fix {
   FixNearbedLubrication(class LAMMPS *, int, char **);
   ~FixNearbedLubrication();
   int setmask();
+  void post_create();
   void init();
   void init_list(int, class NeighList *);
   void setup_pre_neighbor();
@@ -76,6 +77,9 @@ class FixNearbedLubrication : public Fix {
   bool suspension_;   // suspension PHI_M given
   nearbed::suspension::Settings suspension_settings_;
   class FixPropertyAtom *fix_voidfraction_;
+  // each grain's velocity change by the dashpots at its last step (3 per atom, migrating with it
+  // and in restart files): the next step's solve starts from it
+  class FixPropertyAtom *fix_last_change_;
 
   // the neighbour list, kept complete up to the cut-off: positions of the local atoms at its
   // last build, and the distance an atom may move before the list is rebuilt
@@ -111,6 +115,9 @@ class FixNearbedLubrication : public Fix {
   std::vector<SuspensionPair> suspension_pairs_;
   std::vector<double> grain_c_;
   std::vector<double> v_free_, u_, r_, z_, p_, ap_, precond_;
+  // the grains the solve moves: a flag per atom (local and ghost), the local ones' indices
+  std::vector<char> is_moving_;
+  std::vector<int> moving_local_;
   // what a communication of the fix carries: the films' data, grain_c_, or a vector of
   // comm_width_ values per atom
   enum CommMode { COMM_FILMS, COMM_GRAIN, COMM_VECTOR };
@@ -139,6 +146,8 @@ class FixNearbedLubrication : public Fix {
   void compute_grain_damping();
   void solve_suspension();
   bool moving(int i) const;
+  void find_moving();
+  class FixPropertyAtom *find_last_change(bool create);
   void apply_suspension_operator(std::vector<double> &x, std::vector<double> &out);
   void communicate(CommMode mode, bool reverse, std::vector<double> *x = NULL, int width = 3);
   double dot_moving(const std::vector<double> &a, const std::vector<double> &b) const;
