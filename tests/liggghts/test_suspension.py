@@ -15,7 +15,8 @@ others none (in their own plane, or n_x = 0), so that
 isotropic 1/15). The fix's backward-Euler step of all the dashpots together gives each step
 the factor 1/(1 + lambda dt), however stiff a grain's dashpots are (dt/m sum_j c = 16 here at
 the long step); the planes at the wave's nodes held still (no integrator) do not change it.
-The same on 1 and 2 ranks, newton off and on, and the forces sum to zero.
+The same on 1 and 2 ranks, newton off and on, and the forces sum to zero; after read_restart
+the solve starts where it left off.
 """
 import math
 import re
@@ -143,3 +144,49 @@ def test_two_ranks_give_the_same_velocities(tmp_path, newton):
         assert s1 == s2
         # the solve ends at 1e-8 of its right-hand side, in another order of sums on 2 ranks
         np.testing.assert_allclose(f2["vx"], f1["vx"], rtol=0, atol=1e-8 * AMPLITUDE)
+
+
+def restart_scripts(dt, steps, fix_id="lub"):
+    """The wave for `steps` steps, a restart file, `steps` more: in one process, and read back
+    in a second with the fixes defined again (fix_id: the suspension's with the same ID, or with
+    another, which does not take up the stored starting point)."""
+    first = script(dt, steps).replace(f"run {steps}\n", f"run {steps}\nwrite_restart wave.restart\n")
+    one = first + f"run {steps}\n"
+    lines = ["newton off", "read_restart wave.restart", "atom_modify sort 0 0",
+             "communicate single vel yes", f"neighbor {0.4 * R!r} bin",
+             GRAN.format(tangential="history"),
+             f"fix eps all property/atom nearbed_voidfraction scalar yes no no {1 - PHI}",
+             f"timestep {dt!r}", "fix move all nve/sphere",
+             f"fix {fix_id} all nearbed/lubrication mu {MU} films no suspension {PHI_M}",
+             lc.dump_line(1, "dump.f", COLS),
+             f"thermo_style custom step f_{fix_id}[5] f_{fix_id}[7]", "thermo 1", f"run {steps}"]
+    return first, one, "\n".join(lines) + "\n"
+
+
+def iterations(text):
+    """The solve's iterations on the thermo lines (step, pairs, iterations)."""
+    return [int(float(w[2])) for w in (l.split() for l in text.splitlines())
+            if len(w) == 3 and w[0].isdigit()]
+
+
+def test_restart_keeps_the_solves_starting_point(tmp_path):
+    """After read_restart the solve starts from the grains' last change as in one process: the
+    same iterations at each step of the second run and the same velocities to the solve's
+    tolerance; a fix of another ID starts from v* alone (other iterations)."""
+    dt, steps = 1e-3, 6
+    for d in ("one", "two", "other"):
+        (tmp_path / d).mkdir()
+    first, one, second = restart_scripts(dt, steps)
+    out_one = lc.run(one, tmp_path / "one")
+    lc.run(first, tmp_path / "two", name="in.first")
+    out_two = lc.run(second, tmp_path / "two", name="in.second")
+    lc.run(first, tmp_path / "other", name="in.first")
+    out_other = lc.run(restart_scripts(dt, steps, "lub2")[2], tmp_path / "other", name="in.second")
+    tail_one = iterations(out_one.stdout)[-(steps + 1):]
+    tail_two = iterations(out_two.stdout)[-(steps + 1):]
+    tail_other = iterations(out_other.stdout)[-(steps + 1):]
+    assert tail_one == tail_two, (tail_one, tail_two)
+    assert tail_other != tail_two, (tail_other, tail_two)
+    a = lc.read_dump(tmp_path / "one" / "dump.f")[-1][1]
+    b = lc.read_dump(tmp_path / "two" / "dump.f")[-1][1]
+    np.testing.assert_allclose(b["vx"], a["vx"], rtol=0, atol=1e-8 * AMPLITUDE)
