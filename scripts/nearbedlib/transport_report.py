@@ -72,7 +72,8 @@ def _rheology_line(sm):
             f"{sm['rheology_J_max']:.2g})\n"
             f"                   mu / (mu_c(J) + J) = {sm['rheology_mu_over_boyer_contacts']:.3f} "
             f"(the law's contacts and fluid; its suspension's part 5/2 phi_m J^1/2, which cells "
-            f"of a grain do not resolve, is {sm['rheology_suspension_share']:.2f} of mu(J))")
+            f"of a grain do not resolve, is {sm['rheology_suspension_share']:.2f} of mu(J); "
+            f"Allrun -suspension 1 puts it between the grains)")
 
 
 def _experiment_lines(sm):
