@@ -392,10 +392,10 @@ void FixNearbedLubrication::apply()
   }
 }
 
-//- Every pair of the group within the cut-off that this rank applies: with newton off a pair
-//  with a ghost atom is in the lists of both ranks (and of both periodic images on one rank),
-//  each applies the force to its own atom; with newton on it is in one list.
-void FixNearbedLubrication::find_pair_films()
+//- Calls visit(i, j, x_i - x_j, r^2, R_i + R_j, R_eff) for every pair of the list with both
+//  atoms in the group.
+template <class Visit>
+void FixNearbedLubrication::for_each_pair(Visit visit)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -407,22 +407,32 @@ void FixNearbedLubrication::find_pair_films()
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
       const double radsum = radius[i] + radius[j];
-      const double r_eff = radius[i] * radius[j] / radsum;
-      const double reach = radsum + film_.cutoff * r_eff;
-      // beyond the cut-off, or overlapping (the contact acts alone): most pairs of a packed bed
-      if (rsq >= reach * reach || rsq < radsum * radsum) continue;
-      const double r = sqrt(rsq);
-      const double gap = r - radsum;
-      const double c = film::damping(mu_, r_eff, gap, film_);
-      if (c == 0.0) continue;  // an overlap the rounding of r let through
-      const double ct = film_.shear ? film::shear_damping(mu_, r_eff, film::shear_shape(radius[i],
-                                                          radius[j]), gap, film_) : 0.0;
-      pair_films_.push_back(PairFilm{i, j, c, ct, {dx / r, dy / r, dz / r}});
+      visit(i, j, dx, rsq, radsum, radius[i] * radius[j] / radsum);
     }
   }
+}
+
+//- Every pair of the group within the cut-off that this rank applies: with newton off a pair
+//  with a ghost atom is in the lists of both ranks (and of both periodic images on one rank),
+//  each applies the force to its own atom; with newton on it is in one list.
+void FixNearbedLubrication::find_pair_films()
+{
+  for_each_pair([&](int i, int j, const double dx[3], double rsq, double radsum, double r_eff) {
+    const double reach = radsum + film_.cutoff * r_eff;
+    // beyond the cut-off, or overlapping (the contact acts alone): most pairs of a packed bed
+    if (rsq >= reach * reach || rsq < radsum * radsum) return;
+    const double r = sqrt(rsq);
+    const double gap = r - radsum;
+    const double c = film::damping(mu_, r_eff, gap, film_);
+    if (c == 0.0) return;  // an overlap the rounding of r let through
+    const double *radius = atom->radius;
+    const double ct = film_.shear ? film::shear_damping(mu_, r_eff, film::shear_shape(radius[i],
+                                                        radius[j]), gap, film_) : 0.0;
+    pair_films_.push_back(PairFilm{i, j, c, ct, {dx[0] / r, dx[1] / r, dx[2] / r}});
+  });
 }
 
 //- The film between each local particle of the group and the plane z = Z0 (R_eff = R), on
@@ -662,36 +672,22 @@ void FixNearbedLubrication::find_moving()
 //  on its owner.
 void FixNearbedLubrication::find_suspension_pairs()
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool newton = force->newton_pair;
   suspension_pairs_.clear();
   grain_c_.assign(nall, 0.0);
   find_moving();
-  for (int ii = 0; ii < list_->inum; ++ii) {
-    const int i = list_->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    const int *jlist = list_->firstneigh[i];
-    for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
-      const double r_eff = radius[i] * radius[j] / radsum;
-      const double reach = radsum + suspension_settings_.reach * r_eff;
-      if (rsq >= reach * reach || rsq == 0.0) continue;
-      const double r = sqrt(rsq);
-      const double w = suspension::weight(r - radsum, r_eff, suspension_settings_);
-      if (w == 0.0) continue;
-      grain_c_[i] += w * rsq;
-      if (j < nlocal || newton) grain_c_[j] += w * rsq;
-      if (is_moving_[i] || is_moving_[j])
-        suspension_pairs_.push_back(SuspensionPair{i, j, w, {dx / r, dy / r, dz / r}});
-    }
-  }
+  for_each_pair([&](int i, int j, const double dx[3], double rsq, double radsum, double r_eff) {
+    const double reach = radsum + suspension_settings_.reach * r_eff;
+    if (rsq >= reach * reach || rsq == 0.0) return;
+    const double r = sqrt(rsq);
+    const double w = suspension::weight(r - radsum, r_eff, suspension_settings_);
+    if (w == 0.0) return;
+    grain_c_[i] += w * rsq;
+    if (j < nlocal || newton) grain_c_[j] += w * rsq;
+    if (is_moving_[i] || is_moving_[j])
+      suspension_pairs_.push_back(SuspensionPair{i, j, w, {dx[0] / r, dx[1] / r, dx[2] / r}});
+  });
   if (newton) communicate(COMM_GRAIN, true);
 }
 

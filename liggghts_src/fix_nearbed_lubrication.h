@@ -138,6 +138,7 @@ class FixNearbedLubrication : public Fix {
   int moved_bit() const;
   void store_positions();
   void apply();
+  template <class Visit> void for_each_pair(Visit visit);
   void find_pair_films();
   void find_wall_films();
   void compute_loads();
