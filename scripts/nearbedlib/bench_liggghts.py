@@ -458,7 +458,15 @@ FILM_VARIANTS = {
     "implicit": "variable lub_step index implicit\n",
     "explicit": "variable lub_step index explicit\n",
     "shear": "variable lub_step index implicit\nvariable lub_shear index 1\n",
+    # the suspension's dashpots alone (films no) on a uniform void fraction 0.4 (the packed
+    # bed's; every grain at the cap, the stiffest case), in.bedload's index variables replaced
+    "suspension": ("variable lubrication delete\nvariable lubrication index 0\n"
+                   "variable suspension delete\nvariable suspension index 1\n"
+                   "fix eps all property/atom nearbed_voidfraction scalar yes no no 0.4\n"),
 }
+# how the rows name them
+FILM_LABELS = {"implicit": "step implicit", "explicit": "step explicit",
+               "shear": "step implicit shear yes", "suspension": "films no suspension 0.585"}
 
 
 def lubrication_inputs(steps):
@@ -504,13 +512,14 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
     setup_text, cpu_setup = run("setup")
     rows = {name: [] for name in names}
     say(f"bedload DEM: {repeats} rounds of fix nearbed/lubrication (step implicit, step "
-        f"explicit, step implicit with shear yes) and without it, {steps} steps each, "
+        f"explicit, step implicit with shear yes, the suspension alone) and without it, {steps} "
+        f"steps each, "
         f"{nprocs} rank(s)")
     for k in range(repeats):
         for name in names:
             text, cpu = run(name)
             if name in FILM_VARIANTS:
-                found = re.search(r"^lubrication: .*$", text, re.M)
+                found = re.search(r"^(lubrication|suspension): .*$", text, re.M)
                 settings[name] = found.group(0) if found else ""
             last = parse_runs(text)[-1]
             rows[name].append({"loop": last["loop"], "cpu": cpu - cpu_setup,
@@ -524,8 +533,7 @@ def lubrication_bench(exe, workdir, steps, repeats, nprocs, say):
         loop = statistics.median(w["loop"] / o["loop"] for w, o in pairs)
         cpu = statistics.median(w["cpu"] / o["cpu"] for w, o in pairs)
         say(settings[step])
-        label = "step implicit shear yes" if step == "shear" else f"step {step}"
-        say(f"DEM step with fix nearbed/lubrication {label} / without "
+        say(f"DEM step with fix nearbed/lubrication {FILM_LABELS[step]} / without "
             f"({rows[step][0]['atoms']} grains, median of {repeats} rounds): Loop time "
             f"{loop:.3f}, loop CPU {cpu:.3f}")
     return 0
