@@ -70,6 +70,47 @@ def cmd_bed(args):
     return 0
 
 
+def cmd_suspension_stress(args):
+    """The shear stress the suspension dashpots carried in a coupled run, from its dump."""
+    import re
+    from . import bedload_case, lammps_dump
+    log = os.path.join(args.case, "DEM", "log.liggghts")
+    try:
+        p = bedload_case.read_parameters(log, bedload_case.COUPLED_KEYS)
+    except bedload_case.CaseError as err:
+        raise SystemExit(f"nearbed suspension-stress: {err}")
+    text = open(log, errors="replace").read()
+    found = re.search(r"^suspension: .*phi_m (\S+), phi/phi_m at most (\S+), pairs to gaps of "
+                      r"(\S+) R_eff", text, re.M)
+    if not found:
+        raise SystemExit(f"nearbed suspension-stress: {log} has no 'suspension:' line (a run of "
+                         "Allrun -suspension 1)")
+    phi_m, cap, reach = (float(v) for v in found.groups())
+    dump = os.path.join(args.case, "DEM", "post", "particles.dump")
+    box = ((0.0, p["Lx"]), (0.0, p["Ly"]), (p["zfloor"], p["zfloor"] + p["H"]))
+    frames = []
+    try:
+        for k, (step, f) in enumerate(lammps_dump.iter_frames(dump)):
+            if step * p["dt"] >= args.from_time and k % args.every == 0:
+                f["box"] = box
+                frames.append(f)
+    except lammps_dump.TruncatedDump:
+        pass    # a run still writing: the frames written whole
+    except (OSError, lammps_dump.DumpError) as err:
+        raise SystemExit(f"nearbed suspension-stress: {err}")
+    if not frames:
+        raise SystemExit(f"nearbed suspension-stress: {dump}: no frame from t = "
+                         f"{args.from_time:g} s")
+    d = p["D"]
+    edges = p["zfloor"] + d * np.arange(0.0, p["H"] / d + 1e-9, args.slab)
+    profile = suspension_fabric.carried_stress(frames, edges, p["rho_f"] * p["nu"],
+                                               p["Lx"] * p["Ly"], reach, phi_m, cap)
+    print(f"nearbed suspension-stress: {args.case}: {len(frames)} frames from t = "
+          f"{args.from_time:g} s (phi_m {phi_m:g}, cap {cap:g}, reach {reach:g} R_eff)")
+    print(suspension_fabric.stress_report(profile, d))
+    return 0
+
+
 def cmd_channel_init(args):
     """0/U of an OpenFOAM case set to the clear-channel profile above a bed (zero in it)."""
     import re
@@ -206,6 +247,15 @@ def main(argv):
                          "give the bed's fabric, over eta_p, in slabs of 1 D up to 1 D below "
                          "its surface")
     bd.set_defaults(func=cmd_bed)
+    ss = sub.add_parser("suspension-stress",
+                        help="the shear stress the suspension dashpots (Allrun -suspension 1) "
+                             "carried, slab by slab, against eta_p du_p/dz")
+    ss.add_argument("case", type=absolute_path, help="a coupled bedload case run with them")
+    ss.add_argument("--from", dest="from_time", type=float, default=0.0,
+                    help="frames from this time [s] (default 0)")
+    ss.add_argument("--every", type=int, default=1, help="every this many frames (default 1)")
+    ss.add_argument("--slab", type=float, default=0.5, help="slab height in D (default 0.5)")
+    ss.set_defaults(func=cmd_suspension_stress)
     ci = sub.add_parser("channel-init", help="set 0/U of an OpenFOAM case to the laminar "
                                              "clear-channel profile above a bed surface")
     ci.add_argument("case", type=absolute_path, help="OpenFOAM case directory (with 0/C)")

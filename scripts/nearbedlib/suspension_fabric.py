@@ -11,6 +11,10 @@ eta_p uniform, its stress over eta_p gamma_dot is
 
 with c_i over eta_p/phi (both 1 for an isotropic arrangement; 5/4 and 5/8 for a face-centred
 cubic lattice with its cube axes along x, y, z: tests/python/test_suspension_fabric.py). `nearbed bed DATA --suspension-fabric` prints them.
+
+In a run the grains do not shear affinely: `nearbed suspension-stress CASE` sums the dashpots'
+forces on the dumped velocities, sigma_xz = -(1/V) sum F_x r_z slab by slab, against the
+affine eta_p du_p/dz (carried_stress).
 """
 import numpy as np
 
@@ -90,4 +94,88 @@ def report(rows, diameter):
         lines.append(f"    {r['z_lo'] / diameter:5.2f}-{r['z_hi'] / diameter:5.2f}  "
                      f"{r['grains']:6d} {r['pairs']:6d}  {r['neighbours']:10.2f}  "
                      f"{r['shear']:8.3f}  {r['strain']:8.3f}")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------------------------
+# the stress the dashpots carried in a run: from the grains' dumped velocities
+
+def grain_damping(bed, pairs, eta_p, phi):
+    """c_i (eta_p and phi per grain) and the pairs' c_ij, as the fix makes them."""
+    n = len(bed["x"])
+    weighted = np.zeros(n)
+    wr2 = pairs["w"] * pairs["r"] ** 2
+    np.add.at(weighted, pairs["i"], wr2)
+    np.add.at(weighted, pairs["j"], wr2)
+    volume = np.pi / 6 * np.asarray(bed["diameter"], dtype=float) ** 3
+    ok = (weighted > 0) & (eta_p > 0) & (phi > 0)
+    c = np.where(ok, PAIR_FACTOR * eta_p * volume / np.where(ok, phi * weighted, 1.0), 0.0)
+    return pairs["w"] * 0.5 * (c[pairs["i"]] + c[pairs["j"]])
+
+
+def pair_viscosity(eta_f, phi, max_packing=0.585, cap=0.95):
+    """eta_p of nearbed_suspension_law.h, elementwise."""
+    phi = np.asarray(phi, dtype=float)
+    x = np.minimum(phi / max_packing, cap)
+    return np.where(phi > 0, eta_f * 2.5 * phi * x / (1.0 - x), 0.0)
+
+
+def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=0.585,
+                   cap=0.95):
+    """Slab means over `frames` (dicts with x, y, z, vx, vy, vz, radius, and box) of the solid
+    fraction (exact sphere segments), u_p, the dashpots' shear stress sigma_xz = -(1/V) sum over
+    the pairs with their midpoint in the slab of F_x r_z (F = -c_ij (dv . n) n on the grain i,
+    r = x_i - x_j), and the affine estimate eta_p(phi) du_p/dz. Each grain takes the solid
+    fraction of its slab (the fix takes the coupling's void fraction at the grain)."""
+    from . import bed as bedm
+    nb = len(edges) - 1
+    width = np.diff(edges)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    sums = {k: np.zeros(nb) for k in ("phi", "u", "sigma")}
+    for f in frames:
+        radius = np.asarray(f["radius"], dtype=float)
+        b = {"x": f["x"], "y": f["y"], "z": f["z"], "diameter": 2 * radius, "box": f["box"]}
+        phi = bedm.solid_fraction_profile(f["z"], radius, area, edges)
+        slab = np.clip(np.digitize(f["z"], edges) - 1, 0, nb - 1)
+        pairs = pairs_within_reach(b, reach)
+        c = grain_damping(b, pairs, pair_viscosity(eta_f, phi[slab], max_packing, cap),
+                          phi[slab])
+        i, j, n = pairs["i"], pairs["j"], pairs["n"]
+        dv = np.column_stack([f[k][i] - f[k][j] for k in ("vx", "vy", "vz")])
+        force_x = -c * np.sum(dv * n, axis=1) * n[:, 0]
+        mid = np.clip(np.digitize(0.5 * (f["z"][i] + f["z"][j]), edges) - 1, 0, nb - 1)
+        sigma = np.zeros(nb)
+        np.add.at(sigma, mid, -force_x * pairs["r"] * n[:, 2])
+        u, count = np.zeros(nb), np.zeros(nb)
+        np.add.at(u, slab, f["vx"])
+        np.add.at(count, slab, 1)
+        sums["phi"] += phi
+        sums["u"] += np.where(count > 0, u / np.maximum(count, 1), 0.0)
+        sums["sigma"] += sigma / (area * width)
+    k = max(len(frames), 1)
+    phi, u, sigma = sums["phi"] / k, sums["u"] / k, sums["sigma"] / k
+    rate = np.gradient(u, centres) if nb > 1 else np.zeros(nb)
+    affine = pair_viscosity(eta_f, phi, max_packing, cap) * rate
+    return {"z": centres, "phi": phi, "u_p": u, "rate": rate, "sigma": sigma, "affine": affine}
+
+
+def stress_report(profile, diameter, dense=0.4, moving=0.01):
+    """The table of carried_stress and the ratio summed over the dense sheared slabs (phi >=
+    `dense`, u_p >= `moving` of its largest there)."""
+    lines = ["  suspension dashpots: the shear stress they carried against eta_p du_p/dz (affine)",
+             "    z/D     phi     u_p [m/s]   du_p/dz [1/s]  sigma [Pa]  eta_p du_p/dz [Pa]  ratio"]
+    p = profile
+    for k in range(len(p["z"])):
+        if p["phi"][k] < 0.05:
+            continue
+        ratio = p["sigma"][k] / p["affine"][k] if p["affine"][k] != 0 else float("nan")
+        lines.append(f"    {p['z'][k] / diameter:6.2f}  {p['phi'][k]:.3f}  {p['u_p'][k]:10.3e}  "
+                     f"{p['rate'][k]:12.4g}  {p['sigma'][k]:10.3e}  {p['affine'][k]:12.3e}  "
+                     f"{ratio:6.2f}")
+    dense_moving = (p["phi"] >= dense) & (p["u_p"] >= moving * np.max(
+        np.where(p["phi"] >= dense, p["u_p"], 0.0)))
+    if np.any(dense_moving) and np.sum(p["affine"][dense_moving]) != 0:
+        total = np.sum(p["sigma"][dense_moving]) / np.sum(p["affine"][dense_moving])
+        lines.append(f"  over the {int(dense_moving.sum())} sheared slabs with phi >= {dense}: "
+                     f"sigma / (eta_p du_p/dz) = {total:.3f}")
     return "\n".join(lines)

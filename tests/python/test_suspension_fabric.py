@@ -77,3 +77,21 @@ def test_pairs_by_hand():
     assert set(found) == {(0, 1), (0, 3)}
     assert found[(0, 1)] == pytest.approx(0.5)
     assert found[(0, 3)] == 1.0
+
+
+def test_affine_shear_of_the_lattice_carries_five_quarters():
+    # the lattice sheared affinely, u_x = gamma_dot z: each slab of one lattice period holds the
+    # same grains, so its solid fraction and eta_p are the lattice's, and the dashpots carry
+    # 5/4 of eta_p gamma_dot (the lattice's fabric, above) in every slab away from the ends
+    bed = fcc(cells=(4, 4, 6))
+    a = bed["box"][2][1] / 6
+    rate = 3.0
+    frame = dict(bed, radius=bed["diameter"] / 2, vx=rate * bed["z"], vy=0 * bed["z"],
+                 vz=0 * bed["z"])
+    # (periodic along x and y only: the slabs at the ends lack the neighbours beyond them)
+    edges = np.arange(0, 6.5) * a - 0.25 * a
+    area = bed["box"][0][1] * bed["box"][1][1]
+    p = sf.carried_stress([frame], edges, 0.36, area)
+    inner = slice(1, 5)
+    np.testing.assert_allclose(p["rate"][inner], rate, rtol=1e-12)
+    np.testing.assert_allclose(p["sigma"][inner] / p["affine"][inner], 5 / 4, rtol=1e-9)
