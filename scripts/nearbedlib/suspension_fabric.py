@@ -20,6 +20,7 @@ import numpy as np
 
 DEFAULT_REACH = 0.5     # the fix's default, a gap over R_eff
 PAIR_FACTOR = 30.0      # nearbed_suspension_law.h kIsotropicPairFactor
+WHOLE_FACTOR = 6.0 / 30.0   # dashpots on the whole relative velocity: 2/<n_z^2> over 30
 
 
 def pairs_within_reach(bed, reach=DEFAULT_REACH, periodic=(True, True, False), block=512):
@@ -126,12 +127,15 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
     fraction (exact sphere segments), u_p, the dashpots' shear stress sigma_xz = -(1/V) sum over
     the pairs with their midpoint in the slab of F_x r_z (F = -c_ij (dv . n) n on the grain i,
     r = x_i - x_j), and the affine estimate eta_p(phi) du_p/dz. Each grain takes the solid
-    fraction of its slab (the fix takes the coupling's void fraction at the grain)."""
+    fraction of its slab (the fix takes the coupling's void fraction at the grain). Beside it,
+    `whole`: what dashpots on the whole relative velocity (normal and tangential, F = -c' dv,
+    c' = c 6/30 for the same isotropic viscosity, <n_z^2> = 1/3) would carry on the same
+    velocities."""
     from . import bed as bedm
     nb = len(edges) - 1
     width = np.diff(edges)
     centres = 0.5 * (edges[1:] + edges[:-1])
-    sums = {k: np.zeros(nb) for k in ("phi", "u", "sigma")}
+    sums = {k: np.zeros(nb) for k in ("phi", "u", "sigma", "whole")}
     for f in frames:
         radius = np.asarray(f["radius"], dtype=float)
         b = {"x": f["x"], "y": f["y"], "z": f["z"], "diameter": 2 * radius, "box": f["box"]}
@@ -144,38 +148,45 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
         dv = np.column_stack([f[k][i] - f[k][j] for k in ("vx", "vy", "vz")])
         force_x = -c * np.sum(dv * n, axis=1) * n[:, 0]
         mid = np.clip(np.digitize(0.5 * (f["z"][i] + f["z"][j]), edges) - 1, 0, nb - 1)
-        sigma = np.zeros(nb)
+        sigma, whole = np.zeros(nb), np.zeros(nb)
         np.add.at(sigma, mid, -force_x * pairs["r"] * n[:, 2])
+        np.add.at(whole, mid, c * WHOLE_FACTOR * dv[:, 0] * pairs["r"] * n[:, 2])
         u, count = np.zeros(nb), np.zeros(nb)
         np.add.at(u, slab, f["vx"])
         np.add.at(count, slab, 1)
         sums["phi"] += phi
         sums["u"] += np.where(count > 0, u / np.maximum(count, 1), 0.0)
         sums["sigma"] += sigma / (area * width)
+        sums["whole"] += whole / (area * width)
     k = max(len(frames), 1)
-    phi, u, sigma = sums["phi"] / k, sums["u"] / k, sums["sigma"] / k
+    phi, u, sigma, whole = (sums[q] / k for q in ("phi", "u", "sigma", "whole"))
     rate = np.gradient(u, centres) if nb > 1 else np.zeros(nb)
     affine = pair_viscosity(eta_f, phi, max_packing, cap) * rate
-    return {"z": centres, "phi": phi, "u_p": u, "rate": rate, "sigma": sigma, "affine": affine}
+    return {"z": centres, "phi": phi, "u_p": u, "rate": rate, "sigma": sigma, "affine": affine,
+            "whole": whole}
 
 
 def stress_report(profile, diameter, dense=0.4, moving=0.01):
     """The table of carried_stress and the ratio summed over the dense sheared slabs (phi >=
     `dense`, u_p >= `moving` of its largest there)."""
     lines = ["  suspension dashpots: the shear stress they carried against eta_p du_p/dz (affine)",
-             "    z/D     phi     u_p [m/s]   du_p/dz [1/s]  sigma [Pa]  eta_p du_p/dz [Pa]  ratio"]
+             "    z/D     phi     u_p [m/s]   du_p/dz [1/s]  sigma [Pa]  eta_p du_p/dz [Pa]  ratio"
+             "  whole dv"]
     p = profile
     for k in range(len(p["z"])):
         if p["phi"][k] < 0.05:
             continue
         ratio = p["sigma"][k] / p["affine"][k] if p["affine"][k] != 0 else float("nan")
+        whole = p["whole"][k] / p["affine"][k] if p["affine"][k] != 0 else float("nan")
         lines.append(f"    {p['z'][k] / diameter:6.2f}  {p['phi'][k]:.3f}  {p['u_p'][k]:10.3e}  "
                      f"{p['rate'][k]:12.4g}  {p['sigma'][k]:10.3e}  {p['affine'][k]:12.3e}  "
-                     f"{ratio:6.2f}")
+                     f"{ratio:6.2f}  {whole:8.2f}")
     dense_moving = (p["phi"] >= dense) & (p["u_p"] >= moving * np.max(
         np.where(p["phi"] >= dense, p["u_p"], 0.0)))
     if np.any(dense_moving) and np.sum(p["affine"][dense_moving]) != 0:
-        total = np.sum(p["sigma"][dense_moving]) / np.sum(p["affine"][dense_moving])
+        affine = np.sum(p["affine"][dense_moving])
         lines.append(f"  over the {int(dense_moving.sum())} sheared slabs with phi >= {dense}: "
-                     f"sigma / (eta_p du_p/dz) = {total:.3f}")
+                     f"sigma / (eta_p du_p/dz) = {np.sum(p['sigma'][dense_moving]) / affine:.3f}; "
+                     f"dashpots on the whole relative velocity would carry "
+                     f"{np.sum(p['whole'][dense_moving]) / affine:.3f}")
     return "\n".join(lines)

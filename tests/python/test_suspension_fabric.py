@@ -95,3 +95,6 @@ def test_affine_shear_of_the_lattice_carries_five_quarters():
     inner = slice(1, 5)
     np.testing.assert_allclose(p["rate"][inner], rate, rtol=1e-12)
     np.testing.assert_allclose(p["sigma"][inner] / p["affine"][inner], 5 / 4, rtol=1e-9)
+    # dashpots on the whole dv = gamma_dot r_z x carry sum_j n_z^2 = 8 (1/2) = 4 of the lattice
+    # against the isotropic 12/3 = 4: exactly 1
+    np.testing.assert_allclose(p["whole"][inner] / p["affine"][inner], 1.0, rtol=1e-9)
