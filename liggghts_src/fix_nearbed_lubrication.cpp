@@ -116,6 +116,15 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       }
       film_.shear = value == "yes";
       iarg += 2;
+    } else if (strcmp(key, "dashpots") == 0) {
+      require_or_stop(error, this, iarg, 1, narg, key, "normal or whole");
+      const std::string value = arg[iarg+1];
+      if (value != "normal" && value != "whole") {
+        std::string msg = "keyword 'dashpots': expected normal or whole, got '" + value + "'";
+        error->fix_error(FLERR, this, msg.c_str());
+      }
+      suspension_settings_.whole = value == "whole";
+      iarg += 2;
     } else if (strcmp(key, "films") == 0) {
       require_or_stop(error, this, iarg, 1, narg, key, "yes or no");
       const std::string value = arg[iarg+1];
@@ -148,7 +157,7 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
   if (!given_.count("mu"))
     error->fix_error(FLERR, this, "missing keyword 'mu' (dynamic viscosity of the fluid)");
   suspension_ = given_.count("suspension") > 0;
-  for (const char *key : {"reach", "cap"})
+  for (const char *key : {"reach", "cap", "dashpots"})
     if (given_.count(key) && !suspension_) {
       std::string msg = format("keyword '%s' sets the suspension's dashpots: give 'suspension "
                                "PHI_M' as well", key);
@@ -708,7 +717,8 @@ void FixNearbedLubrication::compute_grain_damping()
     const double r = atom->radius[i];
     const double volume = 4.0 / 3.0 * M_PI * r * r * r;
     const double eta = suspension::pair_viscosity(mu_, phi, suspension_settings_);
-    grain_c_[i] = suspension::grain_damping(eta, volume, phi, grain_c_[i]);
+    grain_c_[i] = suspension::grain_damping(eta, volume, phi, grain_c_[i],
+                                            suspension_settings_.whole);
   }
   communicate(COMM_GRAIN, false);
   for (SuspensionPair &p : suspension_pairs_)
@@ -739,13 +749,20 @@ void FixNearbedLubrication::apply_suspension_operator(std::vector<double> &x,
   const double dt = update->dt;
   communicate(COMM_VECTOR, false, &x);
   out.assign(3 * nall, 0.0);
+  const bool whole = suspension_settings_.whole;
   for (const SuspensionPair &p : suspension_pairs_) {
     const double *xi = &x[3*p.i], *xj = &x[3*p.j];
-    const double along = dt * p.c * ((xi[0] - xj[0]) * p.n[0] + (xi[1] - xj[1]) * p.n[1]
-                                     + (xi[2] - xj[2]) * p.n[2]);
-    for (int d = 0; d < 3; ++d) out[3*p.i+d] += along * p.n[d];
+    double term[3];
+    if (whole) {
+      for (int d = 0; d < 3; ++d) term[d] = dt * p.c * (xi[d] - xj[d]);
+    } else {
+      const double along = dt * p.c * ((xi[0] - xj[0]) * p.n[0] + (xi[1] - xj[1]) * p.n[1]
+                                       + (xi[2] - xj[2]) * p.n[2]);
+      for (int d = 0; d < 3; ++d) term[d] = along * p.n[d];
+    }
+    for (int d = 0; d < 3; ++d) out[3*p.i+d] += term[d];
     if (p.j < nlocal || newton)
-      for (int d = 0; d < 3; ++d) out[3*p.j+d] -= along * p.n[d];
+      for (int d = 0; d < 3; ++d) out[3*p.j+d] -= term[d];
   }
   if (newton) communicate(COMM_VECTOR, true, &out);
   for (int i = 0; i < nlocal; ++i)
@@ -792,7 +809,13 @@ void FixNearbedLubrication::solve_suspension()
   precond_.assign(6 * nall, 0.0);
   for (const SuspensionPair &p : suspension_pairs_) {
     const double n[3] = {p.n[0], p.n[1], p.n[2]};
-    const double b[6] = {n[0]*n[0], n[1]*n[1], n[2]*n[2], n[0]*n[1], n[0]*n[2], n[1]*n[2]};
+    // the pair's block: c n n^T, or c I on the whole relative velocity
+    const double b[6] = {suspension_settings_.whole ? 1.0 : n[0]*n[0],
+                         suspension_settings_.whole ? 1.0 : n[1]*n[1],
+                         suspension_settings_.whole ? 1.0 : n[2]*n[2],
+                         suspension_settings_.whole ? 0.0 : n[0]*n[1],
+                         suspension_settings_.whole ? 0.0 : n[0]*n[2],
+                         suspension_settings_.whole ? 0.0 : n[1]*n[2]};
     for (int k = 0; k < 6; ++k) precond_[6*p.i+k] += dt * p.c * b[k];
     if (p.j < nlocal || newton)
       for (int k = 0; k < 6; ++k) precond_[6*p.j+k] += dt * p.c * b[k];
@@ -876,18 +899,29 @@ void FixNearbedLubrication::solve_suspension()
   ap_.assign(3 * nall, 0.0);  // the ghosts' forces, for their owners (newton on)
   for (const SuspensionPair &p : suspension_pairs_) {
     const double *ui = &u_[3*p.i], *uj = &u_[3*p.j];
-    const double v_n = (ui[0] - uj[0]) * p.n[0] + (ui[1] - uj[1]) * p.n[1]
-                       + (ui[2] - uj[2]) * p.n[2];
-    const double fn = -p.c * v_n;
-    for (int d = 0; d < 3; ++d) f[p.i][d] += fn * p.n[d];
+    double force[3], power;
+    if (suspension_settings_.whole) {
+      power = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        force[d] = -p.c * (ui[d] - uj[d]);
+        power -= force[d] * (ui[d] - uj[d]);
+      }
+    } else {
+      const double v_n = (ui[0] - uj[0]) * p.n[0] + (ui[1] - uj[1]) * p.n[1]
+                         + (ui[2] - uj[2]) * p.n[2];
+      const double fn = -p.c * v_n;
+      for (int d = 0; d < 3; ++d) force[d] = fn * p.n[d];
+      power = film::film_power(fn, v_n);
+    }
+    for (int d = 0; d < 3; ++d) f[p.i][d] += force[d];
     if (p.j < nlocal) {
-      for (int d = 0; d < 3; ++d) f[p.j][d] -= fn * p.n[d];
+      for (int d = 0; d < 3; ++d) f[p.j][d] -= force[d];
     } else if (newton) {
-      for (int d = 0; d < 3; ++d) ap_[3*p.j+d] -= fn * p.n[d];
+      for (int d = 0; d < 3; ++d) ap_[3*p.j+d] -= force[d];
     }
     const double share = (p.j < nlocal || newton) ? 1.0 : 0.5;
     local_[SUSPENSION_PAIRS] += share;
-    local_[SUSPENSION_POWER] += share * film::film_power(fn, v_n);
+    local_[SUSPENSION_POWER] += share * power;
   }
   if (newton) {
     communicate(COMM_VECTOR, true, &ap_);

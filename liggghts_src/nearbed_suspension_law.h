@@ -20,8 +20,16 @@
    volume V_i at solid fraction phi_i (its share of the mixture V_i/phi_i) carries eta_p
    gamma_dot V_i/phi_i when c_i sum_j w_ij r_ij^2 = 30 eta_p V_i / phi_i; a pair takes the
    mean c_ij = w_ij (c_i + c_j)/2. The weight w falls from 1 at contact (and in an overlap) to 0
-   at a gap `reach` R_eff, so that a pair enters and leaves the sum continuously. Pure functions
-   with no LIGGGHTS types: fix nearbed/lubrication and the unit tests call these.
+   at a gap `reach` R_eff, so that a pair enters and leaves the sum continuously.
+
+   In a sheared bed the grains do not deform affinely: the contacts hold neighbours apart, and
+   the relative motion of a near pair is mostly tangential (nearbed suspension-stress measures
+   it). The dashpots may then act on the whole relative velocity, F_i = -c_ij (v_i - v_j): the
+   grains' velocity field then feels the continuum's div (eta_p grad u) (the pair's virial in a
+   shear is c_ij gamma_dot r^2 <n_z^2> = c_ij gamma_dot r^2 / 3, so c_i sum_j w r^2 = 6 eta_p
+   V / phi), at the price of central forces: a rigid rotation of a pair is resisted as well,
+   and the forces have no torques. Pure functions with no LIGGGHTS types: fix
+   nearbed/lubrication and the unit tests call these.
 ---------------------------------------------------------------------- */
 
 #ifndef NEARBED_SUSPENSION_LAW_H
@@ -42,10 +50,14 @@ constexpr double kDefaultReach = 0.5;
 constexpr double kDefaultCap = 0.95;
 
 //- 2 / <n_x^2 n_z^2> of isotropic directions: the pair sum c_i sum_j w r^2 of a grain that
-//  carries eta V/phi (see above)
+//  carries eta V/phi with central dashpots (see above)
 constexpr double kIsotropicPairFactor = 30.0;
 
+//- 2 / <n_z^2>: the same with dashpots on the whole relative velocity
+constexpr double kIsotropicWholeFactor = 6.0;
+
 struct Settings {
+  bool whole = false;  // dashpots on the whole relative velocity (else its normal part)
   double max_packing = kDefaultMaxPacking;
   double reach = kDefaultReach;
   double cap = kDefaultCap;
@@ -69,12 +81,14 @@ inline double weight(double gap, double r_eff, const Settings &s)
   return gap <= 0.0 ? 1.0 : 1.0 - gap / reach;
 }
 
-//- A grain's dashpot coefficient per unit weight, c_i = 30 eta_p V / (phi sum_j w r^2); 0 for
-//  a grain with no neighbour in reach (sum 0) or no viscosity.
-inline double grain_damping(double eta_p, double volume, double phi, double weighted_sum)
+//- A grain's dashpot coefficient per unit weight, c_i = 30 eta_p V / (phi sum_j w r^2) (6 with
+//  `whole`); 0 for a grain with no neighbour in reach (sum 0) or no viscosity.
+inline double grain_damping(double eta_p, double volume, double phi, double weighted_sum,
+                            bool whole = false)
 {
   if (!(eta_p > 0.0) || !(weighted_sum > 0.0)) return 0.0;
-  return kIsotropicPairFactor * eta_p * volume / (phi * weighted_sum);
+  const double factor = whole ? kIsotropicWholeFactor : kIsotropicPairFactor;
+  return factor * eta_p * volume / (phi * weighted_sum);
 }
 
 //- The pair's coefficient, w (c_i + c_j) / 2.

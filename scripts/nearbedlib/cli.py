@@ -86,6 +86,7 @@ def cmd_suspension_stress(args):
         raise SystemExit(f"nearbed suspension-stress: {log} has no 'suspension:' line (a run of "
                          "Allrun -suspension 1)")
     phi_m, cap, reach = (float(v) for v in found.groups())
+    whole = bool(re.search(r"^suspension: .*dashpots on the whole relative velocity", text, re.M))
     dump = os.path.join(args.case, "DEM", "post", "particles.dump")
     box = ((0.0, p["Lx"]), (0.0, p["Ly"]), (p["zfloor"], p["zfloor"] + p["H"]))
     frames = []
@@ -107,7 +108,7 @@ def cmd_suspension_stress(args):
                                                p["Lx"] * p["Ly"], reach, phi_m, cap)
     print(f"nearbed suspension-stress: {args.case}: {len(frames)} frames from t = "
           f"{args.from_time:g} s (phi_m {phi_m:g}, cap {cap:g}, reach {reach:g} R_eff)")
-    print(suspension_fabric.stress_report(profile, d))
+    print(suspension_fabric.stress_report(profile, d, whole=whole))
     return 0
 
 

@@ -135,6 +135,10 @@ VARIANTS = {
                           "the case's defaults with the suspension's stress between neighbours "
                           "(Boyer et al. less Einstein's term, fix nearbed/lubrication "
                           "suspension), no films"),
+    "layers-suspension-whole": (LAYERS + ["-suspension", "whole"],
+                                "the case's defaults with the suspension's dashpots on the "
+                                "whole relative velocity of the neighbours (dashpots whole), "
+                                "no films"),
     "layers-lubrication-shear-suspension": (LAYERS + ["-lubrication", "1", "-lubshear", "1",
                                                       "-suspension", "1"],
                                             "the case's defaults with both films and the "

@@ -20,7 +20,7 @@ import numpy as np
 
 DEFAULT_REACH = 0.5     # the fix's default, a gap over R_eff
 PAIR_FACTOR = 30.0      # nearbed_suspension_law.h kIsotropicPairFactor
-WHOLE_FACTOR = 6.0 / 30.0   # dashpots on the whole relative velocity: 2/<n_z^2> over 30
+WHOLE_FACTOR = 6.0      # dashpots whole: nearbed_suspension_law.h kIsotropicWholeFactor
 
 
 def pairs_within_reach(bed, reach=DEFAULT_REACH, periodic=(True, True, False), block=512):
@@ -101,8 +101,9 @@ def report(rows, diameter):
 # --------------------------------------------------------------------------------------------
 # the stress the dashpots carried in a run: from the grains' dumped velocities
 
-def grain_damping(bed, pairs, eta_p, phi):
-    """c_i (eta_p and phi per grain) and the pairs' c_ij, as the fix makes them."""
+def grain_damping(bed, pairs, eta_p, phi, factor=PAIR_FACTOR):
+    """The pairs' c_ij (eta_p and phi per grain) as the fix makes them: c_i = factor eta_p V /
+    (phi sum_j w r^2), 30 for dashpots on the normal relative velocity, 6 on the whole."""
     n = len(bed["x"])
     weighted = np.zeros(n)
     wr2 = pairs["w"] * pairs["r"] ** 2
@@ -110,7 +111,7 @@ def grain_damping(bed, pairs, eta_p, phi):
     np.add.at(weighted, pairs["j"], wr2)
     volume = np.pi / 6 * np.asarray(bed["diameter"], dtype=float) ** 3
     ok = (weighted > 0) & (eta_p > 0) & (phi > 0)
-    c = np.where(ok, PAIR_FACTOR * eta_p * volume / np.where(ok, phi * weighted, 1.0), 0.0)
+    c = np.where(ok, factor * eta_p * volume / np.where(ok, phi * weighted, 1.0), 0.0)
     return pairs["w"] * 0.5 * (c[pairs["i"]] + c[pairs["j"]])
 
 
@@ -128,9 +129,8 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
     the pairs with their midpoint in the slab of F_x r_z (F = -c_ij (dv . n) n on the grain i,
     r = x_i - x_j), and the affine estimate eta_p(phi) du_p/dz. Each grain takes the solid
     fraction of its slab (the fix takes the coupling's void fraction at the grain). Beside it,
-    `whole`: what dashpots on the whole relative velocity (normal and tangential, F = -c' dv,
-    c' = c 6/30 for the same isotropic viscosity, <n_z^2> = 1/3) would carry on the same
-    velocities."""
+    `whole`: what dashpots on the whole relative velocity (dashpots whole: F = -c' dv, c' = c
+    6/30 for the same isotropic viscosity, <n_z^2> = 1/3) carry on the same velocities."""
     from . import bed as bedm
     nb = len(edges) - 1
     width = np.diff(edges)
@@ -150,7 +150,7 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
         mid = np.clip(np.digitize(0.5 * (f["z"][i] + f["z"][j]), edges) - 1, 0, nb - 1)
         sigma, whole = np.zeros(nb), np.zeros(nb)
         np.add.at(sigma, mid, -force_x * pairs["r"] * n[:, 2])
-        np.add.at(whole, mid, c * WHOLE_FACTOR * dv[:, 0] * pairs["r"] * n[:, 2])
+        np.add.at(whole, mid, c * (WHOLE_FACTOR / PAIR_FACTOR) * dv[:, 0] * pairs["r"] * n[:, 2])
         u, count = np.zeros(nb), np.zeros(nb)
         np.add.at(u, slab, f["vx"])
         np.add.at(count, slab, 1)
@@ -166,12 +166,16 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
             "whole": whole}
 
 
-def stress_report(profile, diameter, dense=0.4, moving=0.01):
-    """The table of carried_stress and the ratio summed over the dense sheared slabs (phi >=
-    `dense`, u_p >= `moving` of its largest there)."""
-    lines = ["  suspension dashpots: the shear stress they carried against eta_p du_p/dz (affine)",
-             "    z/D     phi     u_p [m/s]   du_p/dz [1/s]  sigma [Pa]  eta_p du_p/dz [Pa]  ratio"
-             "  whole dv"]
+def stress_report(profile, diameter, dense=0.4, moving=0.01, whole=False):
+    """The table of carried_stress and the ratios summed over the dense sheared slabs (phi >=
+    `dense`, u_p >= `moving` of its largest there); `whole`: the run's dashpots were on the
+    whole relative velocity."""
+    run = "whole" if whole else "normal"
+    lines = [f"  suspension dashpots (the run's: dashpots {run}): the shear stress that dashpots on "
+             "the normal and on the whole relative velocity carry on its grains' velocities, "
+             "against eta_p du_p/dz (affine)",
+             "    z/D     phi     u_p [m/s]   du_p/dz [1/s]  sigma_n [Pa] eta_p du_p/dz [Pa]  "
+             "normal   whole"]
     p = profile
     for k in range(len(p["z"])):
         if p["phi"][k] < 0.05:
@@ -186,7 +190,7 @@ def stress_report(profile, diameter, dense=0.4, moving=0.01):
     if np.any(dense_moving) and np.sum(p["affine"][dense_moving]) != 0:
         affine = np.sum(p["affine"][dense_moving])
         lines.append(f"  over the {int(dense_moving.sum())} sheared slabs with phi >= {dense}: "
-                     f"sigma / (eta_p du_p/dz) = {np.sum(p['sigma'][dense_moving]) / affine:.3f}; "
-                     f"dashpots on the whole relative velocity would carry "
-                     f"{np.sum(p['whole'][dense_moving]) / affine:.3f}")
+                     f"sigma / (eta_p du_p/dz) = {np.sum(p['sigma'][dense_moving]) / affine:.3f} "
+                     f"on the normal relative velocity, "
+                     f"{np.sum(p['whole'][dense_moving]) / affine:.3f} on the whole")
     return "\n".join(lines)

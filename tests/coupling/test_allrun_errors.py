@@ -37,7 +37,7 @@ USAGE = ("usage: Allrun [-theta T] [-np N] [-end SECONDS] [-model M] [-top 0|1] 
          "[-nu M2/S] [-Ga GA] [-s S] [-bedheight D] [-depth D] [-height D] [-packing PHI] "
          "[-poly P] [-Reb RE] [-prepare SECONDS] [-lubrication 0|1] [-roughness EPS] "
          "[-lubcutoff C] "
-         "[-lubstep implicit|explicit|exponential] [-lubshear 0|1] [-suspension 0|1] [-friction MU] "
+         "[-lubstep implicit|explicit|exponential] [-lubshear 0|1] [-suspension 0|1|whole] [-friction MU] "
          "[-bedlevel PHI] [-selfinduced none|stokeslet] [-interp cell|cellPoint|shares] [-prel R] "
          "[-hold 0|1] [-only bed]")
 BEDS = "DEM/ has: bed/small bed/smooth"
@@ -89,8 +89,10 @@ BAD_OPTIONS = [
                              "roughness), explicit (the roughness raised to the DEM step's "
                              "limit) or exponential (the exact step of a lone film, stable at "
                              "any roughness)"),
-    ("-suspension", "yes", "0 (off) or 1 (the suspension's stress between neighbouring "
-                           "grains: fix nearbed/lubrication suspension)"),
+    ("-suspension", "yes", "0 (off), 1 (the suspension's stress between neighbouring grains: "
+                           "fix nearbed/lubrication suspension, its dashpots on their normal "
+                           "relative velocity) or whole (on the whole relative velocity: "
+                           "dashpots whole)"),
     ("-lubshear", "yes", "0 (the squeeze film alone) or 1 (the shear film beside it: fix "
                          "nearbed/lubrication shear yes)"),
     ("-bedlevel", "1", BEDLEVEL),

@@ -93,7 +93,7 @@ def test_suspension_option_sets_up_the_dashpots_on_the_coupled_void_fraction(tmp
     log = (case / "DEM" / "log.liggghts").read_text()
     films = "-lubrication" in options
     fix = re.findall(r"^fix lub all nearbed/lubrication mu \S+ (.*)$", log, re.M)[-1]
-    assert fix.endswith("suspension 0.585 reach 0.5 cap 0.95")
+    assert fix.endswith("suspension 0.585 reach 0.5 cap 0.95 dashpots normal")
     assert fix.startswith("cutoff 0.1") if films else fix.startswith("films no ")
     assert ("e=0.97" if films else "e=0.1 ") in log
     assert re.search(r"^\s+to the particles\s+nearbed_uf nearbed_voidfraction ",

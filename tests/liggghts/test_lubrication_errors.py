@@ -57,6 +57,10 @@ ARGUMENTS = [
                          "PHI_M' as well"),
     ("mu 0.1 cap 0.9", "keyword 'cap' sets the suspension's dashpots: give 'suspension PHI_M' "
                        "as well"),
+    ("mu 0.1 dashpots whole", "keyword 'dashpots' sets the suspension's dashpots: give "
+                              "'suspension PHI_M' as well"),
+    ("mu 0.1 suspension 0.585 dashpots all", "keyword 'dashpots': expected normal or whole, "
+                                             "got 'all'"),
     ("mu 0.1 colour red", "unknown keyword 'colour'"),
 ]
 

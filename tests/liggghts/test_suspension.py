@@ -46,19 +46,22 @@ def lattice():
     return a, nn, atoms
 
 
-def expected_factor(dt):
-    """1/(1 + lambda dt) of the wave, from the closed form above."""
+def expected_factor(dt, whole=False):
+    """1/(1 + lambda dt) of the wave, from the closed form above; with `whole` (dashpots on the
+    whole relative velocity, c = 6 eta_p V / (12 phi r^2)) all 8 neighbours of the planes
+    above and below act on u_x with their full c: lambda = 16 (c/m) sin^2(k delta/2), whose
+    continuum limit is eta_p k^2/(rho phi) (the lattice is isotropic for these)."""
     a, nn, _ = lattice()
     volume = 4 / 3 * math.pi * R ** 3
     x = PHI / PHI_M
     eta_p = MU * 2.5 * PHI * x / (1 - x)
-    c = 30 * eta_p * volume / (12 * PHI * nn ** 2)
+    c = (6 if whole else 30) * eta_p * volume / (12 * PHI * nn ** 2)
     k = 2 * math.pi / (CELLS[2] * a)
-    rate = 4 * c / (DENSITY * volume) * math.sin(k * a / 4) ** 2
+    rate = (16 if whole else 4) * c / (DENSITY * volume) * math.sin(k * a / 4) ** 2
     return 1 / (1 + rate * dt), c * dt / (DENSITY * volume)
 
 
-def script(dt, steps, processors="* * *", newton="off", hold_nodes=False):
+def script(dt, steps, processors="* * *", newton="off", hold_nodes=False, whole=False):
     a, _, atoms = lattice()
     box = [CELLS[0] * a, CELLS[1] * a, CELLS[2] * a]
     head = lc.header((0, box[0], 0, box[1], 0, box[2]), boundary="p p p", skin=0.4 * R,
@@ -81,7 +84,8 @@ def script(dt, steps, processors="* * *", newton="off", hold_nodes=False):
         f"fix eps all property/atom nearbed_voidfraction scalar yes no no {1 - PHI}",
         f"timestep {dt!r}",
         "fix move {} nve/sphere".format("free" if node else "all"),
-        f"fix lub all nearbed/lubrication mu {MU} films no suspension {PHI_M}",
+        f"fix lub all nearbed/lubrication mu {MU} films no suspension {PHI_M}"
+        + (" dashpots whole" if whole else ""),
         lc.dump_line(1, "dump.f", COLS),
         "thermo_style custom step f_lub[5] f_lub[7]",
         "thermo 1",
@@ -106,10 +110,10 @@ def amplitudes(frames):
     return np.array([2 * np.mean(f["vx"] * np.sin(k * f["z"])) for _, f in frames])
 
 
-@pytest.mark.parametrize("dt", [1e-3, 2e-5])
-def test_shear_wave_decays_by_the_backward_euler_factor(tmp_path, dt):
-    factor, pair_ratio = expected_factor(dt)
-    frames, (pairs, power, iterations) = run(tmp_path / "run", dt)
+@pytest.mark.parametrize("dt,whole", [(1e-3, False), (2e-5, False), (1e-3, True)])
+def test_shear_wave_decays_by_the_backward_euler_factor(tmp_path, dt, whole):
+    factor, pair_ratio = expected_factor(dt, whole)
+    frames, (pairs, power, iterations) = run(tmp_path / "run", dt, whole=whole)
     amp = amplitudes(frames)
     steps = np.array([s for s, _ in frames])
     measured = (amp[-1] / amp[1]) ** (1 / (steps[-1] - steps[1]))
@@ -117,8 +121,8 @@ def test_shear_wave_decays_by_the_backward_euler_factor(tmp_path, dt):
     assert pairs == 12 * len(lattice()[2]) / 2
     assert power > 0
     if dt == 1e-3:
-        assert 12 * pair_ratio > 10     # a stiff network: dt/m sum_j c of each grain
-        assert iterations > 1
+        assert 12 * pair_ratio > 2      # a stiff network: dt/m sum_j c of each grain
+        assert iterations >= 1          # (the whole dashpots' wave is one mode of the solve)
     # the motion stays the wave's: a z velocity only of the order of the pairs' turn as the
     # planes slide (a displacement over the distance of 1e-4), forces that sum to zero
     last = frames[-1][1]

@@ -90,6 +90,24 @@ TEST(SuspensionLaw, IsotropicVirialCarriesTheViscosity)
   EXPECT_NEAR(carried, eta * volume / phi, 1e-4 * eta * volume / phi);
 }
 
+// With dashpots on the whole relative velocity a grain carries (1/2) sum_j c_i w r^2 n_z^2 in a
+// shear (the x component of c dv = c gamma_dot r_z x against r_z): <n_z^2> = 1/3 gives 6.
+TEST(SuspensionLaw, IsotropicVirialOfWholeDashpots)
+{
+  const int n = 20000;
+  const double r = 1.1e-3, w = 0.6, volume = 6.97e-10, phi = 0.5, eta = 3.0;
+  double sum_w_r2 = 0.0, moment = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / n;  // evenly in z: evenly over the sphere
+    sum_w_r2 += w * r * r;
+    moment += w * r * r * z * z;
+  }
+  const double c = suspension::grain_damping(eta, volume, phi, sum_w_r2, true);
+  EXPECT_NEAR(0.5 * c * moment, eta * volume / phi, 1e-4 * eta * volume / phi);
+  EXPECT_DOUBLE_EQ(suspension::grain_damping(eta, volume, phi, sum_w_r2, true) * 5.0,
+                   suspension::grain_damping(eta, volume, phi, sum_w_r2, false));
+}
+
 TEST(SuspensionLaw, NoNeighboursNoDamping)
 {
   EXPECT_EQ(suspension::grain_damping(1.0, 1e-9, 0.5, 0.0), 0.0);
