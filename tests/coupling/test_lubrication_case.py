@@ -80,20 +80,25 @@ def test_longer_cutoff_grows_the_skin_and_friction_reaches_the_contacts(tmp_path
     assert "transport rate" in out.stdout
 
 
-@pytest.mark.parametrize("options", [[], ["-lubrication", "1", "-lubshear", "1"]])
-def test_suspension_option_sets_up_the_dashpots_on_the_coupled_void_fraction(tmp_path, options):
-    """-suspension 1, alone (films no, the wet restitution kept) or beside both films: the fix
+@pytest.mark.parametrize("value,options", [("1", []),
+                                           ("1", ["-lubrication", "1", "-lubshear", "1"]),
+                                           ("whole", [])])
+def test_suspension_option_sets_up_the_dashpots_on_the_coupled_void_fraction(tmp_path, value,
+                                                                             options):
+    """-suspension 1 (whole: dashpots whole), alone (films no, the wet restitution kept) or
+    beside both films: the fix
     gets Boyer et al.'s phi_m 0.585, the reach 0.5 and the cap 0.95; the coupling sends it the
     void fraction (which the case's law A2 does not read: were it not sent, every grain would
     read eps = 1, phi = 0, and the dashpots would be zero, their solve taking no iteration)."""
     case = bedload_runs.fresh_copy(tmp_path / "bedload")
-    out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-suspension", "1"]
+    out = bedload_runs.run_allrun(str(case), ["-np", "1", "-end", "0.01", "-suspension", value]
                                   + options)
     assert out.returncode == 0, out.stdout[-3000:]
     log = (case / "DEM" / "log.liggghts").read_text()
     films = "-lubrication" in options
     fix = re.findall(r"^fix lub all nearbed/lubrication mu \S+ (.*)$", log, re.M)[-1]
-    assert fix.endswith("suspension 0.585 reach 0.5 cap 0.95 dashpots normal")
+    kind = "whole" if value == "whole" else "normal"
+    assert fix.endswith(f"suspension 0.585 reach 0.5 cap 0.95 dashpots {kind}")
     assert fix.startswith("cutoff 0.1") if films else fix.startswith("films no ")
     assert ("e=0.97" if films else "e=0.1 ") in log
     assert re.search(r"^\s+to the particles\s+nearbed_uf nearbed_voidfraction ",
