@@ -86,8 +86,7 @@ def test_longer_cutoff_grows_the_skin_and_friction_reaches_the_contacts(tmp_path
 def test_suspension_option_sets_up_the_dashpots_on_the_coupled_void_fraction(tmp_path, value,
                                                                              options):
     """-suspension 1 (whole: dashpots whole), alone (films no, the wet restitution kept) or
-    beside both films: the fix
-    gets Boyer et al.'s phi_m 0.585, the reach 0.5 and the cap 0.95; the coupling sends it the
+    beside both films: the fix gets Boyer et al.'s phi_m 0.585, the reach 0.5 and the cap 0.95; the coupling sends it the
     void fraction (which the case's law A2 does not read: were it not sent, every grain would
     read eps = 1, phi = 0, and the dashpots would be zero, their solve taking no iteration)."""
     case = bedload_runs.fresh_copy(tmp_path / "bedload")
