@@ -707,13 +707,14 @@ void FixNearbedLubrication::compute_grain_damping()
   const double *eps = fix_voidfraction_->vector_atom;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    if (!(eps[i] >= 0.0 && eps[i] <= 1.0)) {
+    // (the interpolated void fraction of clear fluid may exceed 1 by a rounding)
+    if (!(eps[i] >= 0.0 && eps[i] <= 1.0 + 1e-9)) {
       std::string msg = format("suspension: particle %d has the void fraction %g (per-atom "
                                "property %s), expected a value in [0,1]", atom->tag[i], eps[i],
                                nearbed::exchange::kPropertyVoidFraction);
       error->one(FLERR, msg.c_str());
     }
-    const double phi = 1.0 - eps[i];
+    const double phi = eps[i] < 1.0 ? 1.0 - eps[i] : 0.0;
     const double r = atom->radius[i];
     const double volume = 4.0 / 3.0 * M_PI * r * r * r;
     const double eta = suspension::pair_viscosity(mu_, phi, suspension_settings_);
