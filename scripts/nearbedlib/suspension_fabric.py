@@ -50,15 +50,20 @@ def pairs_within_reach(bed, reach=DEFAULT_REACH, periodic=(True, True, False), b
             for k, v in out.items()}
 
 
-def pair_damping(bed, pairs):
-    """c_ij over eta_p/phi (uniform): w (c_i + c_j)/2, c_i = 30 V_i / sum_j w r^2."""
+def pair_damping(bed, pairs, eta_p=1.0, phi=1.0, factor=PAIR_FACTOR):
+    """The pairs' c_ij as the fix makes them, w (c_i + c_j)/2 with c_i = factor eta_p V /
+    (phi sum_j w r^2) (eta_p and phi per grain or uniform; 30 for dashpots on the normal
+    relative velocity, 6 on the whole); with the defaults, c_ij over eta_p/phi."""
     n = len(bed["x"])
     weighted = np.zeros(n)
     wr2 = pairs["w"] * pairs["r"] ** 2
     np.add.at(weighted, pairs["i"], wr2)
     np.add.at(weighted, pairs["j"], wr2)
     volume = np.pi / 6 * np.asarray(bed["diameter"], dtype=float) ** 3
-    c = np.where(weighted > 0, PAIR_FACTOR * volume / np.where(weighted > 0, weighted, 1.0), 0.0)
+    eta_p = np.broadcast_to(np.asarray(eta_p, dtype=float), (n,))
+    phi = np.broadcast_to(np.asarray(phi, dtype=float), (n,))
+    ok = (weighted > 0) & (eta_p > 0) & (phi > 0)
+    c = np.where(ok, factor * eta_p * volume / np.where(ok, phi * weighted, 1.0), 0.0)
     return pairs["w"] * 0.5 * (c[pairs["i"]] + c[pairs["j"]])
 
 
@@ -101,20 +106,6 @@ def report(rows, diameter):
 # --------------------------------------------------------------------------------------------
 # the stress the dashpots carried in a run: from the grains' dumped velocities
 
-def grain_damping(bed, pairs, eta_p, phi, factor=PAIR_FACTOR):
-    """The pairs' c_ij (eta_p and phi per grain) as the fix makes them: c_i = factor eta_p V /
-    (phi sum_j w r^2), 30 for dashpots on the normal relative velocity, 6 on the whole."""
-    n = len(bed["x"])
-    weighted = np.zeros(n)
-    wr2 = pairs["w"] * pairs["r"] ** 2
-    np.add.at(weighted, pairs["i"], wr2)
-    np.add.at(weighted, pairs["j"], wr2)
-    volume = np.pi / 6 * np.asarray(bed["diameter"], dtype=float) ** 3
-    ok = (weighted > 0) & (eta_p > 0) & (phi > 0)
-    c = np.where(ok, factor * eta_p * volume / np.where(ok, phi * weighted, 1.0), 0.0)
-    return pairs["w"] * 0.5 * (c[pairs["i"]] + c[pairs["j"]])
-
-
 def pair_viscosity(eta_f, phi, max_packing=0.585, cap=0.95):
     """eta_p of nearbed_suspension_law.h, elementwise."""
     phi = np.asarray(phi, dtype=float)
@@ -142,8 +133,8 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
         phi = bedm.solid_fraction_profile(f["z"], radius, area, edges)
         slab = np.clip(np.digitize(f["z"], edges) - 1, 0, nb - 1)
         pairs = pairs_within_reach(b, reach)
-        c = grain_damping(b, pairs, pair_viscosity(eta_f, phi[slab], max_packing, cap),
-                          phi[slab])
+        c = pair_damping(b, pairs, pair_viscosity(eta_f, phi[slab], max_packing, cap),
+                         phi[slab])
         i, j, n = pairs["i"], pairs["j"], pairs["n"]
         dv = np.column_stack([f[k][i] - f[k][j] for k in ("vx", "vy", "vz")])
         force_x = -c * np.sum(dv * n, axis=1) * n[:, 0]
