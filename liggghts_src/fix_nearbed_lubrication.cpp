@@ -40,7 +40,7 @@ FixNearbedLubrication::FixNearbedLubrication(LAMMPS *lmp, int narg, char **arg) 
   Fix(lmp, narg, arg),
   mu_(0.0), wall_(false), wall_z_(0.0), step_(IMPLICIT), films_(true), suspension_(false),
   fix_voidfraction_(NULL), fix_last_change_(NULL), list_(NULL), trigger_(0.0), sums_step_(-1), moved_(0),
-  reverse_load_(false), comm_mode_(COMM_FILMS), comm_vector_(NULL), comm_width_(3)
+  reverse_load_(false), comm_vector_(NULL), comm_width_(3)
 {
   for (int k = 0; k < NELEMENTS; ++k) local_[k] = sums_[k] = 0.0;
   parse_arguments(narg, arg);
@@ -697,7 +697,7 @@ void FixNearbedLubrication::find_suspension_pairs()
     if (is_moving_[i] || is_moving_[j])
       suspension_pairs_.push_back(SuspensionPair{i, j, w, {dx[0] / r, dx[1] / r, dx[2] / r}});
   });
-  if (newton) communicate(COMM_GRAIN, true);
+  if (newton) communicate(true, &grain_c_, 1);
 }
 
 //- c_i of each local grain from its solid fraction 1 - eps and its sum, forward to the ghosts;
@@ -721,23 +721,34 @@ void FixNearbedLubrication::compute_grain_damping()
     grain_c_[i] = suspension::grain_damping(eta, volume, phi, grain_c_[i],
                                             suspension_settings_.whole);
   }
-  communicate(COMM_GRAIN, false);
+  communicate(false, &grain_c_, 1);
   for (SuspensionPair &p : suspension_pairs_)
     p.c = suspension::pair_damping(p.c, grain_c_[p.i], grain_c_[p.j]);
 }
 
 //- The forward (owners to ghosts) or reverse (ghosts summed into their owners) communication of
-//  grain_c_ or of a vector of `width` values per atom.
-void FixNearbedLubrication::communicate(CommMode mode, bool reverse, std::vector<double> *x,
-                                        int width)
+//  a vector of `width` values per atom.
+void FixNearbedLubrication::communicate(bool reverse, std::vector<double> *x, int width)
 {
-  comm_mode_ = mode;
   comm_vector_ = x;
   comm_width_ = width;
   if (reverse) comm->reverse_comm_fix(this);
   else comm->forward_comm_fix(this);
-  comm_mode_ = COMM_FILMS;
   comm_vector_ = NULL;
+}
+
+//- The force of a pair's dashpot on grain i at the velocities xi, xj: -c ((xi - xj) . n) n, or
+//  -c (xi - xj) with dashpots whole.
+void FixNearbedLubrication::dashpot_force(const SuspensionPair &p, const double *xi,
+                                          const double *xj, double force[3]) const
+{
+  if (suspension_settings_.whole) {
+    for (int d = 0; d < 3; ++d) force[d] = -p.c * (xi[d] - xj[d]);
+    return;
+  }
+  const double fn = -p.c * ((xi[0] - xj[0]) * p.n[0] + (xi[1] - xj[1]) * p.n[1]
+                            + (xi[2] - xj[2]) * p.n[2]);
+  for (int d = 0; d < 3; ++d) force[d] = fn * p.n[d];
 }
 
 //- out = M x + dt C x on the moving local grains (0 on the others), x on the ghosts as well
@@ -748,24 +759,16 @@ void FixNearbedLubrication::apply_suspension_operator(std::vector<double> &x,
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool newton = force->newton_pair;
   const double dt = update->dt;
-  communicate(COMM_VECTOR, false, &x);
+  communicate(false, &x);
   out.assign(3 * nall, 0.0);
-  const bool whole = suspension_settings_.whole;
   for (const SuspensionPair &p : suspension_pairs_) {
-    const double *xi = &x[3*p.i], *xj = &x[3*p.j];
-    double term[3];
-    if (whole) {
-      for (int d = 0; d < 3; ++d) term[d] = dt * p.c * (xi[d] - xj[d]);
-    } else {
-      const double along = dt * p.c * ((xi[0] - xj[0]) * p.n[0] + (xi[1] - xj[1]) * p.n[1]
-                                       + (xi[2] - xj[2]) * p.n[2]);
-      for (int d = 0; d < 3; ++d) term[d] = along * p.n[d];
-    }
-    for (int d = 0; d < 3; ++d) out[3*p.i+d] += term[d];
+    double force[3];
+    dashpot_force(p, &x[3*p.i], &x[3*p.j], force);
+    for (int d = 0; d < 3; ++d) out[3*p.i+d] -= dt * force[d];
     if (p.j < nlocal || newton)
-      for (int d = 0; d < 3; ++d) out[3*p.j+d] -= term[d];
+      for (int d = 0; d < 3; ++d) out[3*p.j+d] += dt * force[d];
   }
-  if (newton) communicate(COMM_VECTOR, true, &out);
+  if (newton) communicate(true, &out);
   for (int i = 0; i < nlocal; ++i)
     if (!is_moving_[i]) out[3*i] = out[3*i+1] = out[3*i+2] = 0.0;
   const double *rmass = atom->rmass;
@@ -809,19 +812,17 @@ void FixNearbedLubrication::solve_suspension()
   // the preconditioner: m I + dt sum_j c n n^T of each moving grain, inverted
   precond_.assign(6 * nall, 0.0);
   for (const SuspensionPair &p : suspension_pairs_) {
-    const double n[3] = {p.n[0], p.n[1], p.n[2]};
-    // the pair's block: c n n^T, or c I on the whole relative velocity
-    const double b[6] = {suspension_settings_.whole ? 1.0 : n[0]*n[0],
-                         suspension_settings_.whole ? 1.0 : n[1]*n[1],
-                         suspension_settings_.whole ? 1.0 : n[2]*n[2],
-                         suspension_settings_.whole ? 0.0 : n[0]*n[1],
-                         suspension_settings_.whole ? 0.0 : n[0]*n[2],
-                         suspension_settings_.whole ? 0.0 : n[1]*n[2]};
+    // the pair's block (xx, yy, zz, xy, xz, yz): c n n^T, or c I with dashpots whole
+    const double *n = p.n;
+    const double projection[6] = {n[0]*n[0], n[1]*n[1], n[2]*n[2], n[0]*n[1], n[0]*n[2],
+                                  n[1]*n[2]};
+    const double identity[6] = {1.0, 1.0, 1.0, 0.0, 0.0, 0.0};
+    const double *b = suspension_settings_.whole ? identity : projection;
     for (int k = 0; k < 6; ++k) precond_[6*p.i+k] += dt * p.c * b[k];
     if (p.j < nlocal || newton)
       for (int k = 0; k < 6; ++k) precond_[6*p.j+k] += dt * p.c * b[k];
   }
-  if (newton) communicate(COMM_VECTOR, true, &precond_, 6);
+  if (newton) communicate(true, &precond_, 6);
   for (int i = 0; i < nlocal; ++i) {
     double *a = &precond_[6*i];
     if (!is_moving_[i]) {
@@ -896,24 +897,13 @@ void FixNearbedLubrication::solve_suspension()
       last[i][d] = is_moving_[i] ? u_[3*i+d] - v_free_[3*i+d] : 0.0;
 
   // the forces, pair by pair on the solution, and their power
-  communicate(COMM_VECTOR, false, &u_);
+  communicate(false, &u_);
   ap_.assign(3 * nall, 0.0);  // the ghosts' forces, for their owners (newton on)
   for (const SuspensionPair &p : suspension_pairs_) {
     const double *ui = &u_[3*p.i], *uj = &u_[3*p.j];
-    double force[3], power;
-    if (suspension_settings_.whole) {
-      power = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        force[d] = -p.c * (ui[d] - uj[d]);
-        power -= force[d] * (ui[d] - uj[d]);
-      }
-    } else {
-      const double v_n = (ui[0] - uj[0]) * p.n[0] + (ui[1] - uj[1]) * p.n[1]
-                         + (ui[2] - uj[2]) * p.n[2];
-      const double fn = -p.c * v_n;
-      for (int d = 0; d < 3; ++d) force[d] = fn * p.n[d];
-      power = film::film_power(fn, v_n);
-    }
+    double force[3], power = 0.0;
+    dashpot_force(p, ui, uj, force);
+    for (int d = 0; d < 3; ++d) power -= force[d] * (ui[d] - uj[d]);
     for (int d = 0; d < 3; ++d) f[p.i][d] += force[d];
     if (p.j < nlocal) {
       for (int d = 0; d < 3; ++d) f[p.j][d] -= force[d];
@@ -925,7 +915,7 @@ void FixNearbedLubrication::solve_suspension()
     local_[SUSPENSION_POWER] += share * power;
   }
   if (newton) {
-    communicate(COMM_VECTOR, true, &ap_);
+    communicate(true, &ap_);
     for (int i = 0; i < nlocal; ++i)
       for (int d = 0; d < 3; ++d) f[i][d] += ap_[3*i+d];
   }
@@ -936,11 +926,7 @@ void FixNearbedLubrication::solve_suspension()
 int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  if (comm_mode_ == COMM_GRAIN) {
-    for (int i = first; i < first + n; ++i) buf[m++] = grain_c_[i];
-    return 1;
-  }
-  if (comm_mode_ == COMM_VECTOR) {
+  if (comm_vector_) {
     const std::vector<double> &x = *comm_vector_;
     for (int i = first; i < first + n; ++i)
       for (int d = 0; d < comm_width_; ++d) buf[m++] = x[comm_width_*i+d];
@@ -963,11 +949,7 @@ int FixNearbedLubrication::pack_reverse_comm(int n, int first, double *buf)
 void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  if (comm_mode_ == COMM_GRAIN) {
-    for (int k = 0; k < n; ++k) grain_c_[list[k]] += buf[m++];
-    return;
-  }
-  if (comm_mode_ == COMM_VECTOR) {
+  if (comm_vector_) {
     std::vector<double> &x = *comm_vector_;
     for (int k = 0; k < n; ++k)
       for (int d = 0; d < comm_width_; ++d) x[comm_width_*list[k]+d] += buf[m++];
@@ -989,11 +971,7 @@ void FixNearbedLubrication::unpack_reverse_comm(int n, int *list, double *buf)
 int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
 {
   int m = 0;
-  if (comm_mode_ == COMM_GRAIN) {
-    for (int k = 0; k < n; ++k) buf[m++] = grain_c_[list[k]];
-    return 1;
-  }
-  if (comm_mode_ == COMM_VECTOR) {
+  if (comm_vector_) {
     const std::vector<double> &x = *comm_vector_;
     for (int k = 0; k < n; ++k)
       for (int d = 0; d < comm_width_; ++d) buf[m++] = x[comm_width_*list[k]+d];
@@ -1014,11 +992,7 @@ int FixNearbedLubrication::pack_comm(int n, int *list, double *buf, int, int *)
 void FixNearbedLubrication::unpack_comm(int n, int first, double *buf)
 {
   int m = 0;
-  if (comm_mode_ == COMM_GRAIN) {
-    for (int k = 0; k < n; ++k) grain_c_[first+k] = buf[m++];
-    return;
-  }
-  if (comm_mode_ == COMM_VECTOR) {
+  if (comm_vector_) {
     std::vector<double> &x = *comm_vector_;
     for (int k = 0; k < n; ++k)
       for (int d = 0; d < comm_width_; ++d) x[comm_width_*(first+k)+d] = buf[m++];

@@ -118,10 +118,8 @@ class FixNearbedLubrication : public Fix {
   // the grains the solve moves: a flag per atom (local and ghost), the local ones' indices
   std::vector<char> is_moving_;
   std::vector<int> moving_local_;
-  // what a communication of the fix carries: the films' data, grain_c_, or a vector of
+  // what a communication of the fix carries: the films' data, or (when set) a vector of
   // comm_width_ values per atom
-  enum CommMode { COMM_FILMS, COMM_GRAIN, COMM_VECTOR };
-  CommMode comm_mode_;
   std::vector<double> *comm_vector_;
   int comm_width_;
 
@@ -147,10 +145,12 @@ class FixNearbedLubrication : public Fix {
   void compute_grain_damping();
   void solve_suspension();
   bool moving(int i) const;
+  void dashpot_force(const SuspensionPair &p, const double *xi, const double *xj,
+                     double force[3]) const;
   void find_moving();
   class FixPropertyAtom *find_last_change(bool create);
   void apply_suspension_operator(std::vector<double> &x, std::vector<double> &out);
-  void communicate(CommMode mode, bool reverse, std::vector<double> *x = NULL, int width = 3);
+  void communicate(bool reverse, std::vector<double> *x, int width = 3);
   double dot_moving(const std::vector<double> &a, const std::vector<double> &b) const;
   nearbed::lubrication::StepCoefficients step_coefficients(double c, double load_i,
                                                            double load_j) const;
