@@ -87,6 +87,17 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
     {"cap", cap, &suspension_settings_.cap},
   };
 
+  // the keywords of two values, the target set when the value is `when_true`
+  struct ChoiceKeyword {
+    const char *name, *first, *second, *when_true;
+    bool *target;
+  };
+  const ChoiceKeyword choices[] = {
+    {"shear", "yes", "no", "yes", &film_.shear},
+    {"films", "yes", "no", "yes", &films_},
+    {"dashpots", "normal", "whole", "whole", &suspension_settings_.whole},
+  };
+
   int iarg = 3;
   while (iarg < narg) {
     const char *key = arg[iarg];
@@ -107,32 +118,16 @@ void FixNearbedLubrication::parse_arguments(int narg, char **arg)
       wall_z_ = number_or_stop(error, this, arg[iarg+2], "wall zplane", elevation);
       wall_ = true;
       iarg += 3;
-    } else if (strcmp(key, "shear") == 0) {
-      require_or_stop(error, this, iarg, 1, narg, key, "yes or no");
+    } else if (const ChoiceKeyword *k = nearbed::keywords::find_row(choices, key)) {
+      const std::string expected = std::string(k->first) + " or " + k->second;
+      require_or_stop(error, this, iarg, 1, narg, key, expected.c_str());
       const std::string value = arg[iarg+1];
-      if (value != "yes" && value != "no") {
-        std::string msg = "keyword 'shear': expected yes or no, got '" + value + "'";
+      if (value != k->first && value != k->second) {
+        std::string msg = "keyword '" + std::string(key) + "': expected " + expected + ", got '"
+                          + value + "'";
         error->fix_error(FLERR, this, msg.c_str());
       }
-      film_.shear = value == "yes";
-      iarg += 2;
-    } else if (strcmp(key, "dashpots") == 0) {
-      require_or_stop(error, this, iarg, 1, narg, key, "normal or whole");
-      const std::string value = arg[iarg+1];
-      if (value != "normal" && value != "whole") {
-        std::string msg = "keyword 'dashpots': expected normal or whole, got '" + value + "'";
-        error->fix_error(FLERR, this, msg.c_str());
-      }
-      suspension_settings_.whole = value == "whole";
-      iarg += 2;
-    } else if (strcmp(key, "films") == 0) {
-      require_or_stop(error, this, iarg, 1, narg, key, "yes or no");
-      const std::string value = arg[iarg+1];
-      if (value != "yes" && value != "no") {
-        std::string msg = "keyword 'films': expected yes or no, got '" + value + "'";
-        error->fix_error(FLERR, this, msg.c_str());
-      }
-      films_ = value == "yes";
+      *k->target = value == k->when_true;
       iarg += 2;
     } else if (strcmp(key, "step") == 0) {
       require_or_stop(error, this, iarg, 1, narg, key, "implicit, explicit or exponential");
