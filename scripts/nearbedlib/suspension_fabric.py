@@ -10,13 +10,16 @@ eta_p uniform, its stress over eta_p gamma_dot is
     pure strain xx-zz:  sum c_ij r^2 (n_x^2 - n_z^2)^2 / 4 / sum V_i  (u = (x, 0, -z) gamma_dot/2)
 
 with c_i over eta_p/phi (both 1 for an isotropic arrangement; 5/4 and 5/8 for a face-centred
-cubic lattice with its cube axes along x, y, z: tests/python/test_suspension_fabric.py). `nearbed bed DATA --suspension-fabric` prints them.
+cubic lattice with its cube axes along x, y, z: tests/python/test_suspension_fabric.py).
+`nearbed bed DATA --suspension-fabric` prints them.
 
 In a run the grains do not shear affinely: `nearbed suspension-stress CASE` sums the dashpots'
 forces on the dumped velocities, sigma_xz = -(1/V) sum F_x r_z slab by slab, against the
 affine eta_p du_p/dz (carried_stress).
 """
 import numpy as np
+
+from .bed import solid_fraction_profile
 
 DEFAULT_REACH = 0.5     # the fix's default, a gap over R_eff
 PAIR_FACTOR = 30.0      # nearbed_suspension_law.h kIsotropicPairFactor
@@ -122,7 +125,6 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
     fraction of its slab (the fix takes the coupling's void fraction at the grain). Beside it,
     `whole`: what dashpots on the whole relative velocity (dashpots whole: F = -c' dv, c' = c
     6/30 for the same isotropic viscosity, <n_z^2> = 1/3) carry on the same velocities."""
-    from . import bed as bedm
     nb = len(edges) - 1
     width = np.diff(edges)
     centres = 0.5 * (edges[1:] + edges[:-1])
@@ -130,7 +132,7 @@ def carried_stress(frames, edges, eta_f, area, reach=DEFAULT_REACH, max_packing=
     for f in frames:
         radius = np.asarray(f["radius"], dtype=float)
         b = {"x": f["x"], "y": f["y"], "z": f["z"], "diameter": 2 * radius, "box": f["box"]}
-        phi = bedm.solid_fraction_profile(f["z"], radius, area, edges)
+        phi = solid_fraction_profile(f["z"], radius, area, edges)
         slab = np.clip(np.digitize(f["z"], edges) - 1, 0, nb - 1)
         pairs = pairs_within_reach(b, reach)
         c = pair_damping(b, pairs, pair_viscosity(eta_f, phi[slab], max_packing, cap),
